@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+project(soildem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic)
+option(SOILDEM_NATIVE "Tune for this CPU (-march=native)" OFF)
+if(SOILDEM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(GSL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Boost REQUIRED COMPONENTS unit_test_framework)
+
+# contact_laws/: the laws, their combinations and the rules (Eigen only)
+add_library(soildem_contact_laws
+  contact_laws/normal/damping.cpp
+  contact_laws/registry.cpp)
+target_include_directories(soildem_contact_laws PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(soildem_contact_laws PUBLIC Eigen3::Eigen)
+
+# verification/: the two-body driver
+add_library(soildem_verification verification/two_body.cpp)
+target_link_libraries(soildem_verification PUBLIC soildem_contact_laws)
+
+# the command line
+add_executable(soildem cli/main.cpp cli/collide.cpp)
+target_link_libraries(soildem PRIVATE soildem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(verification/tests)

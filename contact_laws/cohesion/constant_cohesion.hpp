@@ -1,0 +1,34 @@
+// Constant cohesion force (Rocky's "constant adhesion").
+//
+//   F_a = f_c g min(m1, m2)    (a wall: f_c g m_p),   acting while s > -delta_a (in contact and across a gap
+//   smaller than the adhesive distance), attractive, along the normal.
+// Parameters: f_c force fraction >= 0 (F_a in units of the lighter body's weight), delta_a adhesive
+//   distance >= 0 [m], g = 9.81 m/s^2.
+// Work to separate from contact: W = F_a delta_a (the force is a step of height F_a and width delta_a).
+// Friction: the pull-off force F_a raises the Coulomb cap to mu (F_total + 2 F_a) = mu (F_n + F_a).
+// History: none.
+#pragma once
+
+#include "../kinematics.hpp"
+#include "../material.hpp"
+
+namespace soildem {
+
+struct ConstantCohesion {
+    static constexpr const char* name = "constant";
+    struct Params {
+        double force = 0;     ///< F_a [N]
+        double distance = 0;  ///< delta_a [m]
+    };
+    struct History {};
+    static Params make(const PairMaterial&, const PairGeometry& g, const InteractionSpec& spec) {
+        return {spec.force_fraction * kGravity * g.mass_min, spec.adhesive_distance};
+    }
+    static double range(const Params& p) { return p.distance; }
+    static CohesionForce force(const Params& p, History&, const Kinematics& k) {
+        if (k.s <= -p.distance || (k.s <= 0 && p.distance == 0)) return {};
+        return {-p.force, p.force, false};
+    }
+};
+
+}  // namespace soildem

@@ -1,0 +1,36 @@
+// Linear cohesion (Rocky's "linear adhesion"; reconstructed, the detail is not public).
+//
+//   F_a = k_a K_lin (s + delta_a)   for s > -delta_a, attractive, along the normal,
+//   K_lin = 1/(1/(E1 L1) + 1/(E2 L2)) the linear-model stiffness of the pair (also under HSD).
+// Force-separation curve: zero at the adhesive distance, rising linearly through s = 0 (F = k_a K delta_a)
+//   and on into the overlap. Work to separate from s = 0: W = k_a K delta_a^2 / 2.
+// Parameters: k_a stiffness fraction in [0, 1], delta_a adhesive distance >= 0 [m].
+// Friction: F_a raises the Coulomb cap as the pull-off force (cap mu (F_total + 2 F_a)).
+// History: none.
+#pragma once
+
+#include "../kinematics.hpp"
+#include "../material.hpp"
+
+namespace soildem {
+
+struct LinearCohesion {
+    static constexpr const char* name = "linear";
+    struct Params {
+        double stiffness = 0;  ///< k_a K_lin [N/m]
+        double distance = 0;   ///< delta_a [m]
+    };
+    struct History {};
+    static Params make(const PairMaterial& mat, const PairGeometry& g, const InteractionSpec& spec) {
+        return {spec.stiffness_fraction * linear_stiffness(mat, g, spec), spec.adhesive_distance};
+    }
+    static double range(const Params& p) { return p.distance; }
+    static CohesionForce force(const Params& p, History&, const Kinematics& k) {
+        const double reach = k.s + p.distance;
+        if (reach <= 0) return {};
+        const double f = p.stiffness * reach;
+        return {-f, f, false};
+    }
+};
+
+}  // namespace soildem

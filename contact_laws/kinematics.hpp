@@ -1,0 +1,72 @@
+// What a contact law may read about one contact at one step, and what it returns.
+//
+// Conventions (all SI):
+//   n      unit normal pointing from body 1 to body 2 (for a wall: from the sphere's centre into the wall);
+//   s      overlap [m], s = R1 + R2 - |x2 - x1| (> 0 in contact, < 0 a gap);
+//   s_dot  overlap rate [m/s] = (v_c1 - v_c2) . n  (> 0 while approaching);
+//   v_t    tangential relative velocity of the contact point of body 1 w.r.t. body 2 [m/s];
+//   w_roll rolling relative angular velocity, (w1 - w2) with its twist about n removed [rad/s].
+// Forces are those acting on body 1; body 2 receives the opposite force (and the torques the engine
+// derives from the lever arms). A positive normal force is repulsive.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace soildem {
+
+using Vec3 = Eigen::Vector3d;
+
+/// Geometry and inertia of one pair, fixed for the pair (computed once per pair of particle types).
+struct PairGeometry {
+    double radius_eff = 0;    ///< R* = R1 R2/(R1+R2); R for a wall [m]
+    double mass_eff = 0;      ///< m* = m1 m2/(m1+m2); m for a wall [kg]
+    double mass_tangential = 0; ///< effective mass of the contact point in tangential motion [kg]:
+                                ///< 1/m_t = sum_i (1/m_i + R_i^2/I_i) = (7/2)/m* for solid spheres
+    double inertia_rolling = 0; ///< effective rolling inertia [kg m^2]: 1/I_r = sum_i 1/(I_i + m_i R_i^2)
+    double rolling_radius = 0;  ///< lever arm of rolling resistance R_r = R* [m]
+    double mass_min = 0;        ///< min(m1, m2), m for a wall [kg]  (constant cohesion scales with its weight)
+    double size_1 = 0, size_2 = 0; ///< particle sizes L_i (diameters) for the linear stiffness E*L; size_2 = L_1 for a wall [m]
+};
+
+/// Kinematics of one contact at one step. (Everything fixed for the pair lives in the laws' Params.)
+struct Kinematics {
+    double s = 0;      ///< overlap [m]
+    double s_dot = 0;  ///< overlap rate [m/s]
+    Vec3 n = Vec3::UnitZ();
+    Vec3 v_t = Vec3::Zero();
+    Vec3 w_roll = Vec3::Zero();
+    double dt = 0;     ///< time step [s] (incremental laws integrate their springs with it)
+};
+
+/// The normal load the tangential and rolling laws see.
+struct NormalLoad {
+    double cap = 0;        ///< load N that sets the Coulomb and rolling limits [N], >= 0
+    double stiffness = 0;  ///< normal tangent stiffness k_n [N/m]
+};
+
+/// What the normal law hands on to the other slots.
+struct NormalForce {
+    double force = 0;      ///< normal force incl. damping [N], > 0 repulsive
+    double stiffness = 0;  ///< current elastic tangent stiffness dF/ds [N/m] (tangential/rolling springs scale with it)
+    bool contact = false;  ///< the normal law sees a contact (it resets its history when false)
+};
+
+/// What a cohesion law adds.
+struct CohesionForce {
+    double force = 0;      ///< adhesive normal force [N] (< 0 attractive), added to the normal force
+    double pull_off = 0;   ///< characteristic adhesion force F_adh >= 0 [N]; raises the friction cap to
+                           ///< mu * (F_total + 2 F_adh) (Thornton & Yin 1991; LAMMPS granular)
+    bool contact = false;  ///< a physical contact persists (JKR neck at negative overlap)
+};
+
+/// The composed force of one contact (on body 1).
+struct ContactForce {
+    double normal = 0;            ///< total normal force [N], > 0 repulsive; force on body 1 is -normal*n
+    Vec3 tangential = Vec3::Zero(); ///< tangential force on body 1 [N], acting at the contact point
+    Vec3 rolling_moment = Vec3::Zero(); ///< rolling-resistance moment on body 1 [N m] (body 2 gets -M)
+    bool active = false;          ///< any force acts
+    bool touching = false;        ///< a physical contact exists (overlap or an adhesive neck)
+};
+
+}  // namespace soildem

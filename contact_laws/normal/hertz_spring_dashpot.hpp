@@ -1,0 +1,53 @@
+// Hertzian spring-dashpot (HSD) normal law with restitution-exact damping
+// (Hertz 1882; Tsuji et al. 1992 damping form; Rocky's "Hertzian spring dashpot").
+//
+//   F_n = max(0, K_hz s^(3/2) + alpha sqrt(m* K_hz) s^(1/4) s_dot),   K_hz = (4/3) E* sqrt(R*),  s > 0
+//
+// The damping form makes the restitution independent of the impact speed: in units s = S x,
+// t = T tau the collision ODE is x'' = -max(0, x^(3/2) + alpha x^(1/4) x'), one equation for all speeds.
+// alpha(eps) is found once by bisection on that dimensionless single-collision ODE *with* the clip, so a
+// binary collision returns exactly eps (Rocky tabulates the same). Without the clip the closed form is
+// alpha = sqrt(5) (-ln eps)/sqrt(pi^2 + ln^2 eps) (Antypov & Elliott 2011); the clip raises eps at that alpha.
+// Parameters: E* [Pa] and R* [m] (mixed from the two bodies), m* [kg], eps in (0, 1].
+// Elastic tangent stiffness handed on: dF/ds = (3/2) K_hz sqrt(s) = 2 E* a, a = sqrt(R* s).
+// History: none.
+#pragma once
+
+#include "../kinematics.hpp"
+#include "../material.hpp"
+
+#include <cmath>
+
+namespace soildem {
+
+struct HertzSpringDashpot {
+    static constexpr const char* name = "HSD";
+    struct Params {
+        double k_hertz = 0;  ///< K_hz [N/m^1.5]
+        double damping = 0;  ///< alpha sqrt(m* K_hz) [N s / m^1.25]
+    };
+    struct History {};
+
+    /// alpha(eps) such that one clipped collision returns eps (0 for eps = 1).
+    static double damping_coefficient(double eps);
+    /// Restitution of one clipped collision for a given alpha (the dimensionless ODE, RK4).
+    static double restitution_for(double alpha);
+
+    static Params make(const PairMaterial& mat, const PairGeometry& g, const InteractionSpec& spec) {
+        Params p;
+        p.k_hertz = 4.0 / 3.0 * mat.young_eff * std::sqrt(g.radius_eff);
+        p.damping = damping_coefficient(spec.restitution) * std::sqrt(g.mass_eff * p.k_hertz);
+        return p;
+    }
+
+    static NormalForce force(const Params& p, History&, const Kinematics& k) {
+        if (k.s <= 0) return {};
+        const double root = std::sqrt(k.s);
+        const double quarter = std::sqrt(root);
+        double f = p.k_hertz * k.s * root + p.damping * quarter * k.s_dot;
+        if (f < 0) f = 0;
+        return {f, 1.5 * p.k_hertz * root, true};
+    }
+};
+
+}  // namespace soildem

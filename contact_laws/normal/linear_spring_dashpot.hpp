@@ -1,0 +1,51 @@
+// Linear spring-dashpot (LSD) normal law (Cundall & Strack 1979; Rocky's "linear spring dashpot").
+//
+//   F_n = K s + C s_dot,   C = 2 zeta sqrt(m* K),   while s > 0
+//
+// Parameters: K [N/m] = 1/(1/(E1 L1) + 1/(E2 L2)) (Rocky's E*L stiffness, or given directly),
+//             eps restitution (0, 1].
+// End-of-contact rule (stated, as the verification suite asserts it):
+//   default  -- the contact lasts while the overlap is positive and the dashpot may pull at the end
+//               (as LAMMPS `hooke` and LIGGGHTS do). Then exactly (damped oscillator):
+//               zeta = -ln eps / sqrt(pi^2 + ln^2 eps),  t_c = pi / (w0 sqrt(1 - zeta^2)),  w0 = sqrt(K/m*).
+//   clip     -- `lsd_clip_tension`: F_n = max(0, K s + C s_dot); the contact ends when the force reaches 0
+//               (Schwager & Poeschel 2007). The damping is then solved so the realised restitution is
+//               still the requested eps: eps = exp(-beta t_c), t_c = (pi - atan2(2 beta w, w^2 - beta^2))/w,
+//               beta = C/(2 m*), w = sqrt(w0^2 - beta^2). Reachable for eps > e^-2 only.
+// History: none.
+#pragma once
+
+#include "../kinematics.hpp"
+#include "../material.hpp"
+
+namespace soildem {
+
+struct LinearSpringDashpot {
+    static constexpr const char* name = "LSD";
+    struct Params {
+        double stiffness = 0;  ///< K [N/m]
+        double damping = 0;    ///< C [N s/m]
+        bool clip = false;
+    };
+    struct History {};
+
+    /// Damping ratio zeta = C / (2 sqrt(m* K)) that returns `eps` under the chosen end-of-contact rule.
+    static double damping_ratio(double eps, bool clip);
+
+    static Params make(const PairMaterial& mat, const PairGeometry& g, const InteractionSpec& spec) {
+        Params p;
+        p.stiffness = linear_stiffness(mat, g, spec);
+        p.clip = spec.lsd_clip_tension;
+        p.damping = 2 * damping_ratio(spec.restitution, p.clip) * std::sqrt(g.mass_eff * p.stiffness);
+        return p;
+    }
+
+    static NormalForce force(const Params& p, History&, const Kinematics& k) {
+        if (k.s <= 0) return {};
+        double f = p.stiffness * k.s + p.damping * k.s_dot;
+        if (p.clip && f < 0) f = 0;
+        return {f, p.stiffness, true};
+    }
+};
+
+}  // namespace soildem

@@ -1,0 +1,17 @@
+// No rolling resistance (the paper's runs): smooth spheres roll freely.
+#pragma once
+
+#include "../kinematics.hpp"
+#include "../material.hpp"
+
+namespace soildem {
+
+struct NoRolling {
+    static constexpr const char* name = "none";
+    struct Params {};
+    struct History {};
+    static Params make(const PairMaterial&, const PairGeometry&, const InteractionSpec&) { return {}; }
+    static Vec3 moment(const Params&, History&, const Kinematics&, const NormalLoad&) { return Vec3::Zero(); }
+};
+
+}  // namespace soildem

@@ -1,0 +1,35 @@
+// Coulomb limit tangential law, no history (Rocky's "Coulomb limit"; its regularisation is not public).
+//
+//   F = -min(F_stop, mu N) v_t/|v_t|,   F_stop = m_t |v_t| / dt
+// F_stop is the force that brings the slip to rest in one step: 1/m_t = sum_i (1/m_i + R_i^2/I_i) is the
+// contact point's tangential inertia (m_t = 2/7 m* for solid spheres), so the friction can stop the
+// slip but never reverse it within a step (no chatter). Static or dynamic without memory:
+// mu = mu_s when F_stop <= mu_s N (the slip can be arrested by static friction: the contact sticks),
+// otherwise mu_d (it slides). Parameters: mu_s, mu_d. History: none.
+#pragma once
+
+#include "../kinematics.hpp"
+#include "../material.hpp"
+
+namespace soildem {
+
+struct CoulombLimit {
+    static constexpr const char* name = "coulomb";
+    struct Params {
+        double mu_static = 0, mu_dynamic = 0;
+        double mass_tangential = 0;  ///< m_t [kg]
+    };
+    struct History {};
+    static Params make(const PairMaterial&, const PairGeometry& g, const InteractionSpec& spec) {
+        return {spec.friction_static, spec.friction_dynamic, g.mass_tangential};
+    }
+    static Vec3 force(const Params& p, History&, const Kinematics& k, const NormalLoad& load) {
+        const double speed = k.v_t.norm();
+        if (speed == 0) return Vec3::Zero();
+        const double stop = p.mass_tangential * speed / k.dt;
+        const double f = stop <= p.mu_static * load.cap ? stop : p.mu_dynamic * load.cap;
+        return (-f / speed) * k.v_t;
+    }
+};
+
+}  // namespace soildem
