@@ -33,9 +33,24 @@ target_link_libraries(soildem_contact_laws PUBLIC Eigen3::Eigen)
 add_library(soildem_verification verification/two_body.cpp)
 target_link_libraries(soildem_verification PUBLIC soildem_contact_laws)
 
-# the command line
-add_executable(soildem cli/main.cpp cli/collide.cpp)
-target_link_libraries(soildem PRIVATE soildem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
+# repose/: the DEM engine and the lifted-cylinder test
+if(EXISTS ${CMAKE_SOURCE_DIR}/repose/CMakeLists.txt)
+  add_subdirectory(repose)
+endif()
+
+# the command line: every cli/*.cpp is one command (or the entry point)
+file(GLOB SOILDEM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
+if(SOILDEM_CLI_SOURCES)
+  add_executable(soildem ${SOILDEM_CLI_SOURCES})
+  target_link_libraries(soildem PRIVATE soildem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
+  if(TARGET soildem_repose)
+    target_link_libraries(soildem PRIVATE soildem_repose)
+  endif()
+endif()
 
 enable_testing()
-add_subdirectory(verification/tests)
+foreach(dir verification/tests repose/tests soils/tests scripts/bench)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
