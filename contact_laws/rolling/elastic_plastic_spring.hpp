@@ -4,7 +4,9 @@
 //   spring   M_k = R(M_k,prev) - K_r w_r dt,   K_r = 2.25 k_n mu_r^2 R_r^2   (Ai et al. 2011)
 //   limit    |M_k| <= M_max = mu_r N R_r   (full mobilisation: the spring slips, plastic)
 //   damping  M_d = -eta_r 2 sqrt(I_r K_r) w_r while the spring is elastic, 0 once fully mobilised
-//   M = M_k + M_d
+//   M = M_k + M_d, capped at |M| <= M_max (the damping may not push the moment past full mobilisation:
+//   without the cap a contact that forms while rolling fast, with its spring still at zero, received a
+//   damping moment of order 2 sqrt(I_r K_r)|w_r|, hundreds of times M_max)
 // k_n is the normal tangent stiffness, N the normal load, I_r the pair's rolling inertia, eta_r the
 // fraction of critical damping (`rolling_damping_ratio`, default 1: a pile comes to rest without rocking;
 // Ai et al. used 0.3). Parameters: mu_r, eta_r. History: the spring moment; reset when the contact ends.
@@ -41,7 +43,10 @@ struct ElasticPlasticRolling {
             if (size2 > 0) h.moment *= limit / std::sqrt(size2);
             return h.moment;
         }
-        return h.moment - p.damping_ratio * 2 * std::sqrt(p.inertia * kr) * k.w_roll;
+        Vec3 m = h.moment - p.damping_ratio * 2 * std::sqrt(p.inertia * kr) * k.w_roll;
+        const double total2 = m.squaredNorm();
+        if (total2 > limit * limit) m *= limit / std::sqrt(total2);
+        return m;
     }
 };
 
