@@ -7,6 +7,7 @@
 // A sphere on a wall: m* = m, R* = R, and a rigid wall drops out of E*.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -108,6 +109,64 @@ inline double hls_contact_time(double m_eff, double k1, double k2) {
 inline double hsd_unclipped_alpha(double eps) {
     const double l = std::log(eps);
     return std::sqrt(5.0) * -l / std::sqrt(pi * pi + l * l);
+}
+
+/// One damped Hertz impact in dimensionless form (semi-analytic: the ODE has no closed-form solution for
+/// alpha > 0). With s = S x, t = T tau, S = (m* v^2/K)^(2/5), T = S/v, the impact is
+///   x'' = -f,  f = x^(3/2) + alpha x^(1/4) x',  x(0) = 0, x'(0) = 1,
+/// one equation for every speed and material (so eps is independent of v). `clip`: f >= 0 and the contact
+/// ends when f returns to 0 (no tension); otherwise it ends at x = 0. Integrated with RK4, step h.
+/// Elastic check: x_max = (5/4)^(2/5), tau_c = 2.943275 x_max, f_max = x_max^(3/2).
+struct DampedHertzImpact {
+    double x_max = 0;   ///< s_max / S
+    double f_max = 0;   ///< F_max / (K S^(3/2))
+    double tau_c = 0;   ///< t_c / T
+    double eps = 0;     ///< restitution
+};
+inline DampedHertzImpact damped_hertz_impact(double alpha, bool clip, double h = 1e-4) {
+    auto force = [&](double x, double v) {
+        if (x <= 0) return 0.0;
+        const double f = x * std::sqrt(x) + alpha * std::sqrt(std::sqrt(x)) * v;
+        return clip && f < 0 ? 0.0 : f;
+    };
+    DampedHertzImpact r;
+    double x = 0, v = 1, t = 0;
+    for (long i = 0; i < 100000000L; ++i) {
+        const double k1x = v, k1v = -force(x, v);
+        const double k2x = v + 0.5 * h * k1v, k2v = -force(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+        const double k3x = v + 0.5 * h * k2v, k3v = -force(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+        const double k4x = v + h * k3v, k4v = -force(x + h * k3x, v + h * k3v);
+        const double xn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        const double vn = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        const double fn = force(xn, vn);
+        // end of contact, located inside the step by linear interpolation
+        if (xn <= 0) {
+            r.tau_c = t + h * x / (x - xn);
+            r.eps = -(v + (vn - v) * x / (x - xn));
+            return r;
+        }
+        if (clip && vn < 0 && fn <= 0) {
+            const double f0 = force(x, v);
+            r.tau_c = t + h * f0 / (f0 - (xn * std::sqrt(xn) + alpha * std::sqrt(std::sqrt(xn)) * vn));
+            r.eps = -vn;
+            return r;
+        }
+        x = xn, v = vn, t += h;
+        r.x_max = std::max(r.x_max, x);
+        r.f_max = std::max(r.f_max, fn);
+    }
+    throw std::runtime_error("damped_hertz_impact: no end of contact");
+}
+/// Length and time scales of the dimensionless impact: S = (m* v^2 / K)^(2/5) [m], T = S / v [s].
+inline double hertz_length_scale(double m_eff, double k_hertz, double v) { return std::pow(m_eff * v * v / k_hertz, 0.4); }
+/// alpha for which the clipped impact returns eps (bisection on damped_hertz_impact).
+inline double hsd_clipped_alpha(double eps) {
+    double lo = hsd_unclipped_alpha(eps), hi = 4 * lo + 1;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (damped_hertz_impact(mid, true, 4e-4).eps > eps ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 // ---- JKR (Johnson, Kendall & Roberts 1971); w = work of adhesion [J/m^2] ----------------------------------

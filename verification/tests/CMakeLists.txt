@@ -13,6 +13,6 @@ foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   target_link_libraries(verify_${suite} PRIVATE soildem_verification Boost::unit_test_framework)
   target_compile_definitions(verify_${suite} PRIVATE BOOST_TEST_DYN_LINK
     SOILDEM_PEER_RUNS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peer-runs")
-  add_test(NAME verify_${suite} COMMAND verify_${suite} --log_level=message)
+  add_test(NAME verify_${suite} COMMAND verify_${suite} --log_level=message --color_output=no)
   set_tests_properties(verify_${suite} PROPERTIES LABELS verification TIMEOUT 120)
 endforeach()
