@@ -1,0 +1,69 @@
+// Everything that defines one lifted-cylinder repose run: material, geometry, protocol, numerics.
+// Defaults are the seed paper's setup (Mudarisov et al. 2025, Table 3 and section 2) plus documented
+// choices for what the paper leaves open (see soils/README.md for the reasoning and sources).
+// A run is fully determined by this struct and the seed.
+#pragma once
+
+#include "contact_laws/registry.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace soildem {
+
+struct Geometry {
+    double particle_diameter = 5e-3;    ///< [m] (Table 3)
+    double size_spread = 0.0;           ///< relative half-width of a uniform diameter spread (0 = monodisperse)
+    double cylinder_diameter = 50e-3;   ///< inner diameter [m]
+    double cylinder_height = 60e-3;     ///< [m]
+    double base_diameter = 130e-3;      ///< D [m], the angle uses it: phi = atan(2H/D)
+};
+
+struct Protocol {
+    double fill_height = 60e-3;         ///< fill to this height [m] (the cylinder's)
+    double fill_overfill = 1.35;        ///< particles generated per estimated need (the excess is trimmed)
+    double settle_energy = 1e-8;        ///< settled when the mean kinetic energy per particle is below [J]
+    double settle_min_time = 0.05;      ///< [s] before the energy test applies
+    double settle_max_time = 1.5;       ///< [s] a settle stage gives up (and says so) after this long
+    double lift_speed = 0.1;            ///< [m/s], constant, no acceleration (paper)
+    double lift_clearance = 5e-3;       ///< lift until the cylinder's bottom is this far above the heap [m]
+    double lift_max_height = 0.12;      ///< the lift stops here at the latest (cylinder bottom) [m]; particles
+                                        ///< still inside then are reported as carried
+};
+
+struct Numerics {
+    double dt = 0;                      ///< [s]; 0 = automatic
+    double steps_per_contact = 50;      ///< automatic dt = shortest contact time / this
+    double design_speed = 1.5;          ///< impact speed for the Hertz contact time [m/s] (~sqrt(2 g 0.12 m))
+    double skin = 0.5e-3;               ///< Verlet-list skin [m]
+    int threads = 0;                    ///< OpenMP threads (0 = all)
+    double max_overlap_fraction = 0.25; ///< stop with a diagnosis if an overlap exceeds this fraction of R
+    bool progress = true;               ///< progress line on stderr
+};
+
+struct ReposeConfig {
+    ModelChoice model{NormalKind::HSD, TangentialKind::Linear, CohesionKind::Linear, RollingKind::None};
+    Material particle{1.4e6, 0.35, 2650};
+    Material cylinder_wall{2.0e11, 0.3, 7800};  ///< steel cylinder (rigid against 1.4 MPa soil)
+    Material base_wall{2.0e11, 0.3, 7800};
+    InteractionSpec particle_particle;         ///< Table 3 soil-soil values by default
+    InteractionSpec particle_cylinder;         ///< Table 3 soil-funnel friction 0.6
+    InteractionSpec particle_base;             ///< base friction: not given; soil-funnel 0.6 by default
+    Geometry geometry;
+    Protocol protocol;
+    Numerics numerics;
+    unsigned long seed = 1;
+
+    ReposeConfig();
+};
+
+/// Validates every field; throws InvalidParameter naming the field, its value and the allowed range.
+void validate(const ReposeConfig&);
+
+/// JSON <-> config. Unknown keys are refused (a typo must not silently fall back to a default).
+ReposeConfig config_from_json(const nlohmann::json&, ReposeConfig base = ReposeConfig());
+nlohmann::json to_json(const ReposeConfig&);
+ReposeConfig load_config(const std::string& path, ReposeConfig base = ReposeConfig());
+
+}  // namespace soildem

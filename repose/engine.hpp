@@ -1,0 +1,372 @@
+// The DEM engine, compiled once per contact model (no virtual calls, no branches on the model inside
+// the loops). Velocity Verlet for translation and rotation, gravity, a linked-cell Verlet list with a
+// skin, per-contact histories carried across list rebuilds, and the same laws for particle-particle and
+// particle-wall contacts.
+//
+// Determinism: pair forces are computed (in parallel) into per-pair slots and then summed onto particles
+// in pair order, so a run is bit-identical for any thread count.
+#pragma once
+
+#include "particles.hpp"
+
+#include "contact_laws/material.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace soildem {
+
+/// Why a simulation stopped early.
+struct Unstable : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+template <class Model>
+class Engine {
+public:
+    using Params = typename Model::Params;
+    using History = typename Model::History;
+
+    /// `pp[a * species + b]`: particle-particle parameters of species a and b; `cyl[a]`, `base[a]`: walls.
+    Engine(Particles particles, std::vector<Params> pp, std::vector<Params> cyl, std::vector<Params> base,
+           int species, double dt, double skin, double max_overlap_fraction, Vec3 gravity)
+        : p_(std::move(particles)), pp_(std::move(pp)), cyl_params_(std::move(cyl)), base_params_(std::move(base)),
+          species_(species), dt_(dt), skin_(skin), max_overlap_fraction_(max_overlap_fraction), gravity_(gravity) {
+        range_ = 0;
+        for (const Params& q : pp_) range_ = std::max(range_, Model::range(q));
+        wall_range_ = 0;
+        for (const Params& q : cyl_params_) wall_range_ = std::max(wall_range_, Model::range(q));
+        for (const Params& q : base_params_) wall_range_ = std::max(wall_range_, Model::range(q));
+        cyl_hist_.assign(p_.size(), History{});
+        base_hist_.assign(p_.size(), History{});
+        cyl_reach_.assign(p_.size(), 0);
+        base_reach_.assign(p_.size(), 0);
+        r_max_ = 0;
+        for (double r : p_.radius) r_max_ = std::max(r_max_, r);
+    }
+
+    /// Builds the neighbour list and the first forces; call once the walls are placed, before step().
+    void prime() {
+        x_at_build_ = p_.x;
+        rebuild();
+        compute_forces();
+    }
+
+    Particles& particles() { return p_; }
+    const Particles& particles() const { return p_; }
+    CylinderWall& cylinder() { return cylinder_; }
+    BaseDisk& base() { return base_; }
+    double time() const { return time_; }
+    double dt() const { return dt_; }
+    long steps() const { return steps_; }
+    long rebuilds() const { return rebuilds_; }
+    std::size_t pairs() const { return pair_i_.size(); }
+    /// Particles below this height are removed and counted as spilled.
+    void set_floor(double z) { floor_ = z; }
+    std::size_t spilled() const { return spilled_; }
+
+    /// Removes particle i (e.g. trimming the fill); its contacts end.
+    void remove(std::size_t i) {
+        if (!p_.alive[i]) return;
+        p_.alive[i] = 0;
+        p_.v[i].setZero();
+        p_.w[i].setZero();
+        p_.f[i].setZero();
+        p_.torque[i].setZero();
+        cyl_hist_[i] = {};
+        base_hist_[i] = {};
+        need_rebuild_ = true;
+    }
+
+    /// Brings a removed (or not yet inserted) particle i into the run at x with velocity v.
+    void place(std::size_t i, const Vec3& x, const Vec3& v) {
+        p_.alive[i] = 1;
+        p_.x[i] = x;
+        p_.v[i] = v;
+        p_.w[i].setZero();
+        p_.f[i].setZero();
+        p_.torque[i].setZero();
+        cyl_hist_[i] = {};
+        base_hist_[i] = {};
+        need_rebuild_ = true;
+    }
+
+    /// Kinetic energy of the live particles [J].
+    double kinetic_energy() const {
+        double e = 0;
+        for (std::size_t i = 0; i < p_.size(); ++i) {
+            if (!p_.alive[i]) continue;
+            e += 0.5 * p_.v[i].squaredNorm() / p_.inv_mass[i] + 0.5 * p_.w[i].squaredNorm() / p_.inv_inertia[i];
+        }
+        return e;
+    }
+
+    void step() {
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+        const double h = 0.5 * dt_;
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (!p_.alive[i]) continue;
+            p_.v[i] += h * (p_.f[i] * p_.inv_mass[i] + gravity_);
+            p_.w[i] += h * p_.inv_inertia[i] * p_.torque[i];
+            p_.x[i] += dt_ * p_.v[i];
+        }
+        cylinder_.bottom += dt_ * cylinder_.velocity;
+        time_ += dt_;
+        ++steps_;
+        remove_fallen();
+        if (need_rebuild_ || moved_beyond_skin()) rebuild();
+        compute_forces();
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (!p_.alive[i]) continue;
+            p_.v[i] += h * (p_.f[i] * p_.inv_mass[i] + gravity_);
+            p_.w[i] += h * p_.inv_inertia[i] * p_.torque[i];
+        }
+    }
+
+private:
+    // ---- neighbour list -------------------------------------------------------------------------------
+    bool moved_beyond_skin() const {
+        const double limit2 = 0.25 * skin_ * skin_;
+        const std::size_t n = p_.size();
+        for (std::size_t i = 0; i < n; ++i)
+            if (p_.alive[i] && (p_.x[i] - x_at_build_[i]).squaredNorm() > limit2) return true;
+        return false;
+    }
+
+    void remove_fallen() {
+        for (std::size_t i = 0; i < p_.size(); ++i) {
+            if (p_.alive[i] && p_.x[i].z() < floor_) {
+                remove(i);
+                ++spilled_;
+            }
+        }
+    }
+
+    /// Linked cells -> pairs (i < j) sorted by (i, j) within cutoff + skin; histories carried over by merging
+    /// the old and new sorted lists.
+    void rebuild() {
+        ++rebuilds_;
+        need_rebuild_ = false;
+        const std::size_t n = p_.size();
+        x_at_build_ = p_.x;
+        const double cell = 2 * r_max_ + range_ + skin_;
+        Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!p_.alive[i]) continue;
+            if (!p_.x[i].allFinite())
+                throw Unstable("particle " + std::to_string(i) + " has a non-finite position at t = " +
+                               std::to_string(time_) + " s (NaN): the time step is too large or a force diverged");
+            lo = lo.cwiseMin(p_.x[i]);
+            hi = hi.cwiseMax(p_.x[i]);
+        }
+        std::vector<int> new_i, new_j;
+        if (lo.x() <= hi.x()) {
+            const Eigen::Vector3i dims = ((hi - lo) / cell).array().floor().cast<int>() + 1;
+            const long ncell = static_cast<long>(dims.x()) * dims.y() * dims.z();
+            if (ncell > 50'000'000) throw Unstable("particles spread over a domain too large for the cell list");
+            auto cell_of = [&](const Vec3& x) {
+                const Eigen::Vector3i c = ((x - lo) / cell).array().floor().cast<int>().cwiseMin(dims.array() - 1).matrix();
+                return std::array<int, 3>{c.x(), c.y(), c.z()};
+            };
+            std::vector<int> start(ncell + 1, 0), order(n);
+            std::vector<long> id(n, -1);
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!p_.alive[i]) continue;
+                const auto c = cell_of(p_.x[i]);
+                id[i] = (static_cast<long>(c[2]) * dims.y() + c[1]) * dims.x() + c[0];
+                ++start[id[i] + 1];
+            }
+            for (long c = 0; c < ncell; ++c) start[c + 1] += start[c];
+            std::vector<int> fill(start.begin(), start.end() - 1);
+            for (std::size_t i = 0; i < n; ++i)
+                if (id[i] >= 0) order[fill[id[i]]++] = static_cast<int>(i);
+            std::vector<int> found;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!p_.alive[i]) continue;
+                const auto c = cell_of(p_.x[i]);
+                found.clear();
+                for (int dz = -1; dz <= 1; ++dz)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+                            if (cx < 0 || cy < 0 || cz < 0 || cx >= dims.x() || cy >= dims.y() || cz >= dims.z()) continue;
+                            const long k = (static_cast<long>(cz) * dims.y() + cy) * dims.x() + cx;
+                            for (int s = start[k]; s < start[k + 1]; ++s) {
+                                const int j = order[s];
+                                if (j <= static_cast<int>(i)) continue;
+                                const double reach = p_.radius[i] + p_.radius[j] + range_ + skin_;
+                                if ((p_.x[j] - p_.x[i]).squaredNorm() < reach * reach) found.push_back(j);
+                            }
+                        }
+                std::sort(found.begin(), found.end());
+                for (int j : found) {
+                    new_i.push_back(static_cast<int>(i));
+                    new_j.push_back(j);
+                }
+            }
+        }
+        // carry histories: both lists are sorted by (i, j)
+        std::vector<History> new_hist(new_i.size());
+        std::vector<char> new_reach(new_i.size(), 0);
+        std::size_t o = 0;
+        for (std::size_t k = 0; k < new_i.size(); ++k) {
+            while (o < pair_i_.size() && (pair_i_[o] < new_i[k] || (pair_i_[o] == new_i[k] && pair_j_[o] < new_j[k]))) ++o;
+            if (o < pair_i_.size() && pair_i_[o] == new_i[k] && pair_j_[o] == new_j[k]) {
+                new_hist[k] = hist_[o];
+                new_reach[k] = reach_[o];
+            }
+        }
+        pair_i_ = std::move(new_i);
+        pair_j_ = std::move(new_j);
+        hist_ = std::move(new_hist);
+        reach_ = std::move(new_reach);
+        slot_.resize(pair_i_.size());
+    }
+
+    // ---- forces ---------------------------------------------------------------------------------------
+    struct Slot {
+        Vec3 force, torque_i, torque_j;  // force on i; torques on i and j
+        double overlap_ratio;
+        char active;
+    };
+
+    /// One pair's contact, written to its slot (pure with respect to everything but the pair's history).
+    void pair_contact(std::size_t k) {
+        Slot& out = slot_[k];
+        const int i = pair_i_[k], j = pair_j_[k];
+        const Vec3 d = p_.x[j] - p_.x[i];
+        const double ri = p_.radius[i], rj = p_.radius[j];
+        const Params& prm = pp_[p_.species[i] * species_ + p_.species[j]];
+        const double reach = ri + rj + Model::range(prm);
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= reach * reach) {
+            if (reach_[k]) {
+                hist_[k] = History{};
+                reach_[k] = 0;
+            }
+            out.active = 0;
+            return;
+        }
+        reach_[k] = 1;
+        const double dist = std::sqrt(dist2);
+        Kinematics kin;
+        kin.n = d / dist;
+        kin.s = ri + rj - dist;
+        const Vec3 v_rel = p_.v[i] - p_.v[j] + (ri * p_.w[i] + rj * p_.w[j]).cross(kin.n);
+        kin.s_dot = v_rel.dot(kin.n);
+        kin.v_t = v_rel - kin.s_dot * kin.n;
+        const Vec3 w_rel = p_.w[i] - p_.w[j];
+        kin.w_roll = w_rel - w_rel.dot(kin.n) * kin.n;
+        kin.dt = dt_;
+        const ContactForce c = Model::force(prm, hist_[k], kin);
+        if (!c.active) {
+            out.active = 0;
+            return;
+        }
+        out.active = 1;
+        out.force = -c.normal * kin.n + c.tangential;
+        const Vec3 lever_t = kin.n.cross(c.tangential);
+        out.torque_i = ri * lever_t + c.rolling_moment;
+        out.torque_j = rj * lever_t - c.rolling_moment;
+        out.overlap_ratio = kin.s / std::min(ri, rj);
+    }
+
+    /// A particle against a wall (closest point q, wall velocity), written to f and torque of i.
+    void wall_contact(std::size_t i, const Vec3& q, const Vec3& wall_v, const Params& prm, History& h, char& reached,
+                      double& worst) {
+        const Vec3 d = q - p_.x[i];
+        const double ri = p_.radius[i];
+        const double reach = ri + Model::range(prm);
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= reach * reach || dist2 == 0) {
+            if (reached) {
+                h = History{};
+                reached = 0;
+            }
+            return;
+        }
+        reached = 1;
+        const double dist = std::sqrt(dist2);
+        Kinematics kin;
+        kin.n = d / dist;
+        kin.s = ri - dist;
+        const Vec3 v_rel = p_.v[i] - wall_v + ri * p_.w[i].cross(kin.n);
+        kin.s_dot = v_rel.dot(kin.n);
+        kin.v_t = v_rel - kin.s_dot * kin.n;
+        kin.w_roll = p_.w[i] - p_.w[i].dot(kin.n) * kin.n;
+        kin.dt = dt_;
+        const ContactForce c = Model::force(prm, h, kin);
+        if (!c.active) return;
+        p_.f[i] += -c.normal * kin.n + c.tangential;
+        p_.torque[i] += ri * kin.n.cross(c.tangential) + c.rolling_moment;
+        worst = std::max(worst, kin.s / ri);
+    }
+
+    void compute_forces() {
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+        const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair_i_.size());
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            p_.f[i].setZero();
+            p_.torque[i].setZero();
+        }
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k));
+        double worst = 0;
+        for (std::ptrdiff_t k = 0; k < m; ++k) {  // fixed order: deterministic sums
+            const Slot& s = slot_[k];
+            if (!s.active) continue;
+            const int i = pair_i_[k], j = pair_j_[k];
+            p_.f[i] += s.force;
+            p_.f[j] -= s.force;
+            p_.torque[i] += s.torque_i;
+            p_.torque[j] += s.torque_j;
+            worst = std::max(worst, s.overlap_ratio);
+        }
+        const Vec3 cyl_v(0, 0, cylinder_.velocity);
+#pragma omp parallel for schedule(static) reduction(max : worst)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (!p_.alive[i]) continue;
+            const int sp = p_.species[i];
+            if (cylinder_.present)
+                wall_contact(i, cylinder_.closest(p_.x[i]), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst);
+            wall_contact(i, base_.closest(p_.x[i]), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst);
+        }
+        if (!(worst <= max_overlap_fraction_))
+            throw Unstable("an overlap reached " + std::to_string(worst * 100) + " % of a radius at t = " +
+                           std::to_string(time_) + " s (bound " + std::to_string(max_overlap_fraction_ * 100) +
+                           " %): the time step is too large for the stiffness, or the walls squeeze the packing");
+    }
+
+    Particles p_;
+    std::vector<Params> pp_, cyl_params_, base_params_;
+    int species_;
+    double dt_, skin_, max_overlap_fraction_;
+    Vec3 gravity_;
+    double range_ = 0, wall_range_ = 0, r_max_ = 0;
+    CylinderWall cylinder_;
+    BaseDisk base_;
+    double floor_ = -1e300;
+    double time_ = 0;
+    long steps_ = 0, rebuilds_ = 0;
+    std::size_t spilled_ = 0;
+    bool need_rebuild_ = false;
+
+    std::vector<int> pair_i_, pair_j_;
+    std::vector<History> hist_;
+    std::vector<char> reach_;
+    std::vector<Slot> slot_;
+    std::vector<Vec3> x_at_build_;
+    std::vector<History> cyl_hist_, base_hist_;
+    std::vector<char> cyl_reach_, base_reach_;
+};
+
+}  // namespace soildem

@@ -1,0 +1,190 @@
+#include "output.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace soildem {
+
+nlohmann::json result_json(const ReposeResult& r) {
+    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    nlohmann::json j;
+    j["angle_height_deg"] = num(r.heap.angle_height_deg);
+    j["angle_fit_deg"] = num(r.heap.angle_fit_deg);
+    j["angle_fit_stderr_deg"] = num(r.heap.angle_fit_stderr_deg);
+    j["heap_height_m"] = r.heap.height;
+    j["particles_inserted"] = r.particles_inserted;
+    j["particles_on_base"] = r.particles_on_base;
+    j["particles_spilled"] = r.particles_spilled;
+    j["particles_carried"] = r.particles_carried;
+    j["steps"] = r.steps;
+    j["dt_s"] = r.dt;
+    j["wall_time_s"] = r.wall_time;
+    j["particle_steps_per_s"] = r.particle_steps_per_s;
+    j["reached_base_edge"] = r.heap.reached_base_edge;
+    j["collapsed"] = r.heap.collapsed;
+    j["simulated_time_s"] = r.simulated_time;
+    j["fill_settled"] = r.fill_settled;
+    j["final_settled"] = r.final_settled;
+    j["threads"] = r.threads;
+    return j;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+        out << content;
+        if (!out) throw std::runtime_error("write to '" + tmp + "' failed");
+    }
+    std::filesystem::rename(tmp, path);
+}
+
+namespace {
+
+struct H5 {  // closes an HDF5 handle on scope exit
+    hid_t id;
+    herr_t (*close)(hid_t);
+    ~H5() {
+        if (id >= 0) close(id);
+    }
+};
+
+void check(hid_t id, const std::string& what) {
+    if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+void write_matrix(hid_t group, const char* name, const std::vector<double>& data, hsize_t rows, hsize_t cols) {
+    const hsize_t dims[2] = {rows, cols};
+    H5 space{H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose};
+    check(space.id, "create a dataspace");
+    H5 set{H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
+    check(set.id, std::string("create dataset ") + name);
+    if (rows * cols > 0 && H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+        throw std::runtime_error(std::string("HDF5: cannot write ") + name);
+}
+
+void write_vectors(hid_t group, const char* name, const std::vector<Vec3>& v) {
+    std::vector<double> flat;
+    flat.reserve(3 * v.size());
+    for (const Vec3& x : v) flat.insert(flat.end(), {x.x(), x.y(), x.z()});
+    write_matrix(group, name, flat, v.size(), 3);
+}
+
+void attr_string(hid_t obj, const char* name, const std::string& value) {
+    H5 type{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_size(type.id, value.size() + 1);
+    H5 space{H5Screate(H5S_SCALAR), H5Sclose};
+    H5 a{H5Acreate2(obj, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    check(a.id, std::string("create attribute ") + name);
+    H5Awrite(a.id, type.id, value.c_str());
+}
+
+void attr_double(hid_t obj, const char* name, double value) {
+    H5 space{H5Screate(H5S_SCALAR), H5Sclose};
+    H5 a{H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    check(a.id, std::string("create attribute ") + name);
+    H5Awrite(a.id, H5T_NATIVE_DOUBLE, &value);
+}
+
+std::string xdmf(const std::string& h5_name, std::size_t n) {
+    std::ostringstream x;
+    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"particles\" GridType=\"Uniform\">\n"
+      << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+      << "   <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << n
+      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/particles/position</DataItem>\n"
+      << "   </Geometry>\n";
+    for (const char* name : {"velocity", "angular_velocity"})
+        x << "   <Attribute Name=\"" << name << "\" AttributeType=\"Vector\" Center=\"Node\">\n    <DataItem Dimensions=\"" << n
+          << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/particles/" << name
+          << "</DataItem>\n   </Attribute>\n";
+    x << "   <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n    <DataItem Dimensions=\"" << n
+      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/particles/radius</DataItem>\n"
+      << "   </Attribute>\n  </Grid>\n </Domain>\n</Xdmf>\n";
+    return x.str();
+}
+
+}  // namespace
+
+void write_repose_hdf5(const std::string& path, const ReposeConfig& cfg, const ReposeResult& r) {
+    const std::filesystem::path out(path);
+    const std::string tmp = path + ".tmp";
+    {
+        H5 file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+        check(file.id, "create '" + tmp + "'");
+        attr_string(file.id, "parameters_json", to_json(cfg).dump(1));
+        attr_string(file.id, "results_json", result_json(r).dump(1));
+        attr_string(file.id, "combination", to_string(cfg.model));
+        attr_string(file.id, "soildem_version", "0.1.0");
+        H5 results{H5Gcreate2(file.id, "results", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        const nlohmann::json figures = result_json(r);
+        for (const auto& [key, value] : figures.items())
+            if (value.is_number()) attr_double(results.id, key.c_str(), value.get<double>());
+            else if (value.is_boolean()) attr_double(results.id, key.c_str(), value.get<bool>() ? 1 : 0);
+        H5 parts{H5Gcreate2(file.id, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        write_vectors(parts.id, "position", r.position);
+        write_vectors(parts.id, "velocity", r.velocity);
+        write_vectors(parts.id, "angular_velocity", r.angular_velocity);
+        write_matrix(parts.id, "radius", r.radius, r.radius.size(), 1);
+        H5 prof{H5Gcreate2(file.id, "profile", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        write_matrix(prof.id, "r", r.heap.profile_r, r.heap.profile_r.size(), 1);
+        write_matrix(prof.id, "z_top", r.heap.profile_z, r.heap.profile_z.size(), 1);
+        attr_double(prof.id, "fit_intercept_m", r.heap.fit_intercept);
+        attr_double(prof.id, "fit_slope", r.heap.fit_slope);
+        attr_double(prof.id, "fit_r_min_m", r.heap.fit_r_min);
+        attr_double(prof.id, "fit_r_max_m", r.heap.fit_r_max);
+    }
+    std::filesystem::rename(tmp, path);
+    std::filesystem::path x = out;
+    x.replace_extension(".xdmf");
+    write_file_atomically(x.string(), xdmf(out.filename().string(), r.position.size()));
+}
+
+bool write_heap_png(const std::string& path, const ReposeConfig& cfg, const ReposeResult& r, const std::string& title) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
+    const std::string stem = path + ".tmp";
+    {
+        std::ofstream d(stem + ".dat");
+        for (std::size_t i = 0; i < r.position.size(); ++i)
+            d << r.position[i].x() * 1e3 << ' ' << r.position[i].z() * 1e3 << ' ' << r.radius[i] * 1e3 << '\n';
+    }
+    const double R = 0.5 * cfg.geometry.base_diameter * 1e3;
+    const auto& h = r.heap;
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 900,420 font 'sans,11'\nset output '" << stem << ".png'\n"
+       << "set size ratio -1\nset xrange [" << -R - 5 << ":" << R + 5 << "]\nset yrange [-2:"
+       << std::max(70.0, h.height * 1e3 + 10) << "]\n"
+       << "set xlabel 'x [mm]'\nset ylabel 'z [mm]'\nset key top right\n"
+       << "set title \"" << title << "\\nheight method " << std::fixed;
+    gp.precision(1);
+    gp << h.angle_height_deg << " deg (H = " << h.height * 1e3 << " mm)   flank fit ";
+    if (std::isfinite(h.angle_fit_deg)) gp << h.angle_fit_deg << " +- " << h.angle_fit_stderr_deg << " deg";
+    else gp << "n/a";
+    gp << "\"\nset object 1 rect from " << -R << ",-1 to " << R << ",0 fc rgb '#777777' fs solid noborder\n";
+    gp.precision(6);
+    gp << "a = " << h.fit_intercept * 1e3 << "; b = " << h.fit_slope << "; r0 = " << h.fit_r_min * 1e3
+       << "; r1 = " << h.fit_r_max * 1e3 << "\n"
+       << "fit_line(x) = (abs(x) >= r0 - 3 && abs(x) <= r1 + 3) ? a + b*abs(x) : 1/0\n"
+       << "set samples 800\n"
+       << "plot '" << stem << ".dat' using 1:2:3 with circles fc rgb '#a0522d' fs transparent solid 0.5 noborder title 'particles',"
+       << (std::isfinite(h.angle_fit_deg) ? " fit_line(x) with lines lw 2 lc rgb '#1f4e9a' title 'flank fit'," : "")
+       << " 2*" << h.height * 1e3 << "/" << 2 * R << "*(" << R << "-abs(x)) with lines dt 2 lc rgb '#333333' title 'atan(2H/D)'\n";
+    {
+        std::ofstream s(stem + ".gp");
+        s << gp.str();
+    }
+    const int rc = std::system(("gnuplot '" + stem + ".gp' 2>/dev/null").c_str());
+    std::filesystem::remove(stem + ".dat");
+    std::filesystem::remove(stem + ".gp");
+    if (rc != 0 || !std::filesystem::exists(stem + ".png")) return false;
+    std::filesystem::rename(stem + ".png", path);
+    return true;
+}
+
+}  // namespace soildem

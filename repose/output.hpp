@@ -1,0 +1,28 @@
+// Writing a repose run: one HDF5 file (parameters as JSON beside the results, final particle states,
+// heap profile and fit), an XDMF file beside it for ParaView, and a gnuplot PNG of the heap from the side.
+// Every file is written to a temporary name and renamed, so a crash never leaves half a file.
+#pragma once
+
+#include "config.hpp"
+#include "repose.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace soildem {
+
+/// The scalar figures of a run, with the key names the CLI prints.
+nlohmann::json result_json(const ReposeResult&);
+
+/// Writes FILE.h5 and FILE.xdmf (same stem).
+void write_repose_hdf5(const std::string& path, const ReposeConfig&, const ReposeResult&);
+
+/// Gnuplot PNG: particles projected on the x-z plane, the flank fit lines, both angles in the title.
+/// Returns false (and leaves no file) when gnuplot is not available.
+bool write_heap_png(const std::string& path, const ReposeConfig&, const ReposeResult&, const std::string& title);
+
+/// Atomic text write: PATH.tmp then rename.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+}  // namespace soildem

@@ -1,0 +1,238 @@
+// The test protocol, compiled once per contact model. Included only by repose/instantiate_*.cpp (which
+// compile the models in parallel) and declared for repose.cpp's dispatch.
+#pragma once
+
+#include "engine.hpp"
+#include "repose.hpp"
+
+#include <chrono>
+#include <random>
+
+namespace soildem {
+
+template <class Model>
+ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, double dt);
+
+namespace detail {
+
+/// Diameters of the size classes: one for a monodisperse fill, otherwise 5 classes spread uniformly over
+/// d (1 +- size_spread).
+inline std::vector<double> size_classes(const Geometry& g) {
+    if (g.size_spread == 0) return {g.particle_diameter};
+    std::vector<double> d;
+    for (int k = 0; k < 5; ++k) d.push_back(g.particle_diameter * (1 + g.size_spread * (k - 2) / 2.0));
+    return d;
+}
+
+/// Positions of one insertion layer: a square lattice inside the cylinder, spacing 1.08 d_max.
+inline std::vector<std::pair<double, double>> insertion_layer(const Geometry& g, double d_max) {
+    const double a = 1.08 * d_max;
+    const double r_inner = 0.5 * g.cylinder_diameter - 0.5 * d_max - 0.04 * d_max;
+    std::vector<std::pair<double, double>> layer;
+    const int half = static_cast<int>(r_inner / a) + 1;
+    for (int ix = -half; ix <= half; ++ix)
+        for (int iy = -half; iy <= half; ++iy)
+            if (std::hypot(ix * a, iy * a) <= r_inner) layer.emplace_back(ix * a, iy * a);
+    return layer;
+}
+
+template <class Model>
+std::vector<typename Model::Params> pair_table(const ReposeConfig& cfg, const std::vector<double>& sizes,
+                                               const Material* wall, const InteractionSpec& spec) {
+    std::vector<typename Model::Params> t;
+    const double rho = cfg.particle.density;
+    auto mass = [rho](double r) { return rho * 4.0 / 3.0 * M_PI * r * r * r; };
+    for (double da : sizes) {
+        const double ra = 0.5 * da;
+        if (wall) {
+            t.push_back(Model::make(mix(cfg.particle, *wall), sphere_wall(ra, mass(ra)), spec));
+            continue;
+        }
+        for (double db : sizes) {
+            const double rb = 0.5 * db;
+            t.push_back(Model::make(mix(cfg.particle, cfg.particle), sphere_sphere(ra, mass(ra), rb, mass(rb)), spec));
+        }
+    }
+    return t;
+}
+
+}  // namespace detail
+
+template <class Model>
+ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, double dt) {
+    using clock = std::chrono::steady_clock;
+    const auto started = clock::now();
+    const Geometry& g = cfg.geometry;
+    const Protocol& pr = cfg.protocol;
+    const std::vector<double> sizes = detail::size_classes(g);
+    const double d_mean = g.particle_diameter;
+
+    ReposeResult res;
+    res.dt = dt;
+    res.critical_dt = time_step_bound(cfg);
+    const double r_cyl = 0.5 * g.cylinder_diameter;
+    const double fill_volume = M_PI * r_cyl * r_cyl * pr.fill_height;
+    const double estimate = 0.60 * fill_volume / (M_PI * d_mean * d_mean * d_mean / 6);
+    // Particle pool: created dead, brought in layer by layer (the sizes are drawn here, from the seed).
+    const double d_max = *std::max_element(sizes.begin(), sizes.end());
+    const auto layer = detail::insertion_layer(g, d_max);
+    std::mt19937_64 rng(cfg.seed);
+    std::uniform_real_distribution<double> jitter(-0.03 * d_max, 0.03 * d_max);
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(sizes.size()) - 1);
+    Particles particles;
+    const std::size_t pool = static_cast<std::size_t>(pr.fill_overfill * estimate) + 2 * layer.size();
+    for (std::size_t i = 0; i < pool; ++i) {
+        const int sp = pick(rng);
+        particles.add(Vec3(0, 0, -1), 0.5 * sizes[sp], cfg.particle.density, sp);
+        particles.alive.back() = 0;
+    }
+    res.particles_generated = 0;
+
+    Engine<Model> engine(std::move(particles), detail::pair_table<Model>(cfg, sizes, nullptr, cfg.particle_particle),
+                         detail::pair_table<Model>(cfg, sizes, &cfg.cylinder_wall, cfg.particle_cylinder),
+                         detail::pair_table<Model>(cfg, sizes, &cfg.base_wall, cfg.particle_base),
+                         static_cast<int>(sizes.size()), dt, cfg.numerics.skin, cfg.numerics.max_overlap_fraction,
+                         Vec3(0, 0, -kGravity));
+    engine.cylinder().radius = r_cyl;
+    engine.cylinder().bottom = 0;
+    engine.cylinder().height = g.cylinder_height + 4 * d_max;  // a short funnel above the rim while filling
+    engine.base().radius = 0.5 * g.base_diameter;
+    engine.set_floor(-3 * d_mean);
+    engine.prime();
+
+    auto report = [&](const std::string& stage, double e) {
+        if (progress) progress(stage, engine.time(), e);
+    };
+    auto mean_energy = [&] {
+        const std::size_t n = engine.particles().count_alive();
+        return n ? engine.kinetic_energy() / n : 0.0;
+    };
+    // Runs until the mean kinetic energy falls below the threshold (after a minimum time); true if it did.
+    auto settle = [&](const std::string& stage, double& stage_time) {
+        const double t0 = engine.time();
+        const long check = std::max(1L, static_cast<long>(1e-3 / dt));  // every simulated millisecond
+        for (long k = 1;; ++k) {
+            engine.step();
+            if (k % check) continue;
+            const double e = mean_energy();
+            if (k % (50 * check) == 0) report(stage, e);
+            const double t = engine.time() - t0;
+            if (t >= pr.settle_min_time && e < pr.settle_energy) {
+                stage_time += t;
+                return true;
+            }
+            if (t >= pr.settle_max_time) {
+                stage_time += t;
+                return false;
+            }
+        }
+    };
+
+    // 1. fill: insert two lattice layers at a time just above the packing once the previous ones have
+    //    landed (slow enough), until the packing tops the fill height; settle; trim everything whose
+    //    top is above the fill height; settle again. Dropping a whole column at once would hit the soft
+    //    (1.4 MPa) bottom layers at ~1.5 m/s with overlaps beyond 20 % of a radius.
+    {
+        std::size_t next = 0;
+        const double a = 1.08 * d_max;
+        const long check = std::max(1L, static_cast<long>(1e-3 / dt));
+        double last_insert = -1;
+        for (long k = 0;; ++k) {
+            if (k % check == 0) {
+                const Particles& p = engine.particles();
+                double top = 0, fastest = 0;
+                for (std::size_t i = 0; i < p.size(); ++i) {
+                    if (!p.alive[i]) continue;
+                    top = std::max(top, p.x[i].z() + p.radius[i]);
+                    fastest = std::max(fastest, p.v[i].norm());
+                }
+                const bool landed = fastest < 0.1 || engine.time() - last_insert > 0.05;
+                if (top >= pr.fill_height + 0.5 * d_max && landed) break;
+                if (last_insert < 0 || landed) {
+                    if (next + 2 * layer.size() > p.size())
+                        throw Unstable("fill: the particle pool ran out before reaching the fill height; raise protocol.fill_overfill");
+                    for (int l = 0; l < 2; ++l)
+                        for (const auto& [x, y] : layer) {
+                            const double z = top + 0.55 * d_max + 0.1 * d_max + l * a;
+                            engine.place(next++, Vec3(x + jitter(rng), y + jitter(rng), z + jitter(rng)), Vec3(0, 0, -0.1));
+                        }
+                    last_insert = engine.time();
+                    report("fill", mean_energy());
+                }
+            }
+            engine.step();
+        }
+        res.particles_generated = next;
+    }
+    settle("fill", res.fill_settle_time);
+    {
+        Particles& p = engine.particles();
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.alive[i] && p.x[i].z() + p.radius[i] > pr.fill_height) engine.remove(i);
+    }
+    engine.cylinder().height = g.cylinder_height;
+    res.particles_inserted = engine.particles().count_alive();
+    const std::size_t spilled_while_filling = engine.spilled();
+    res.fill_settled = settle("fill", res.fill_settle_time);
+
+    // 2. lift at constant speed until the bottom clears the heap (and nothing is left inside)
+    engine.cylinder().velocity = pr.lift_speed;
+    {
+        const double t0 = engine.time();
+        const long check = std::max(1L, static_cast<long>(1e-3 / dt));
+        for (long k = 1;; ++k) {
+            engine.step();
+            if (k % check) continue;
+            const Particles& p = engine.particles();
+            const CylinderWall& c = engine.cylinder();
+            double heap_top = 0;
+            bool inside = false;
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                if (!p.alive[i]) continue;
+                if (p.x[i].z() >= c.bottom) inside = true;
+                else heap_top = std::max(heap_top, p.x[i].z() + p.radius[i]);
+            }
+            if (k % (50 * check) == 0) report("lift", mean_energy());
+            if ((!inside && c.bottom >= heap_top + pr.lift_clearance) || c.bottom >= pr.lift_max_height) break;
+        }
+        res.lift_time = engine.time() - t0;
+    }
+    engine.cylinder().velocity = 0;
+    {  // a cylinder with nothing left inside is taken away; one still holding particles stays where it stopped
+        const Particles& q = engine.particles();
+        bool inside = false;
+        for (std::size_t i = 0; i < q.size(); ++i) inside |= q.alive[i] && q.x[i].z() >= engine.cylinder().bottom;
+        engine.cylinder().present = inside;
+    }
+
+    // 3. settle the heap and measure it
+    res.final_settled = settle("settle", res.final_settle_time);
+
+    const Particles& p = engine.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.alive[i]) continue;
+        if (engine.cylinder().present && p.x[i].z() >= engine.cylinder().bottom) {
+            ++res.particles_carried;
+            continue;
+        }
+        res.position.push_back(p.x[i]);
+        res.velocity.push_back(p.v[i]);
+        res.angular_velocity.push_back(p.w[i]);
+        res.radius.push_back(p.radius[i]);
+    }
+    res.particles_on_base = res.position.size();
+    // counted independently of the survivors, so inserted = on base + spilled + carried is a check
+    res.particles_spilled = engine.spilled() - spilled_while_filling;
+    res.heap = measure_heap(res.position, res.radius, {g.base_diameter, d_mean, pr.fill_height}, res.particles_spilled);
+    res.steps = engine.steps();
+    res.simulated_time = engine.time();
+    res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
+    res.particle_steps_per_s = res.wall_time > 0 ? static_cast<double>(res.steps) * res.particles_inserted / res.wall_time : 0;
+#ifdef _OPENMP
+    res.threads = omp_get_max_threads();
+#endif
+    report("done", mean_energy());
+    return res;
+}
+
+}  // namespace soildem

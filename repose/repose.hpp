@@ -1,0 +1,47 @@
+// The lifted-cylinder angle-of-repose test (Mudarisov et al. 2025, section 2.3):
+// fill the cylinder on its base -> settle -> lift at constant speed until its bottom clears the heap ->
+// settle -> measure the heap. One call runs one test for one contact model and seed.
+#pragma once
+
+#include "config.hpp"
+#include "measure.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct ReposeResult {
+    HeapMeasurement heap;
+    std::size_t particles_generated = 0;  ///< before trimming the fill to its height
+    std::size_t particles_inserted = 0;   ///< in the cylinder once filled and trimmed
+    std::size_t particles_on_base = 0;
+    std::size_t particles_spilled = 0;    ///< fell off the base's edge
+    std::size_t particles_carried = 0;    ///< still inside the cylinder when the lift ended (held by the walls)
+    long steps = 0;
+    double dt = 0;                        ///< [s]
+    double critical_dt = 0;               ///< shortest contact time / 10 [s]: a larger user dt is refused
+    double simulated_time = 0;            ///< [s]
+    double wall_time = 0;                 ///< [s]
+    double particle_steps_per_s = 0;
+    double fill_settle_time = 0, lift_time = 0, final_settle_time = 0;  ///< [s] simulated, per stage
+    bool fill_settled = false, final_settled = false;  ///< kinetic-energy threshold reached in time
+    int threads = 1;
+    // final state of the particles on the base (carried ones excluded)
+    std::vector<Vec3> position, velocity, angular_velocity;
+    std::vector<double> radius;
+};
+
+/// Progress: stage name, simulated time [s], stage's kinetic energy per particle [J].
+using ProgressFn = std::function<void(const std::string& stage, double t, double energy_per_particle)>;
+
+/// Automatic time step for a configuration: shortest contact duration over the pair types at
+/// numerics.design_speed, divided by numerics.steps_per_contact, and never above 0.2 Rayleigh times for HSD.
+double automatic_time_step(const ReposeConfig&);
+/// Shortest contact duration over the pair types / 10 (the largest dt soildem accepts).
+double time_step_bound(const ReposeConfig&);
+
+ReposeResult run_repose(const ReposeConfig&, const ProgressFn& progress = {});
+
+}  // namespace soildem
