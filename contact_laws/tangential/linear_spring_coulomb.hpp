@@ -5,8 +5,13 @@
 //   if |F*| <= cap: stick, F = F*;   else: slide, F = mu_d N F*/|F*|
 // k_n is the normal law's current tangent stiffness (K for LSD, K1/K2 for HLS, 2 E* a for HSD);
 // N the normal load (incl. the cohesion's 2 F_adh). No viscous part (Rocky's is not public).
+// Unloading rescale: when K_t falls (HSD unloading, HLS back to K1), the stored force is first scaled by
+//   K_t,new/K_t,old, so the spring keeps its displacement F/K_t rather than its force. Without it the stored
+//   energy F^2/(2 K_t) grows as K_t falls and an elastic oblique impact can end with more kinetic energy than
+//   it began with (found by the verification suite: +3.6e-4 E0 at mu = 0.5, 15 deg, HSD; cf. Thornton et al.
+//   2011 and LAMMPS `mindlin_rescale`). A rising K_t is left alone (it cannot create energy).
 // Parameters: r_K = `tangential_stiffness_ratio` (> 0, default 1), mu_s, mu_d (>= 0, mu_d <= mu_s).
-// History: the spring force vector and whether the contact slid; reset when the contact ends.
+// History: the spring force vector, the last K_t and whether the contact slid; reset when the contact ends.
 #pragma once
 
 #include "tangent_plane.hpp"
@@ -22,14 +27,18 @@ struct LinearSpringCoulomb {
     };
     struct History {
         Vec3 force = Vec3::Zero();
+        double stiffness = 0;  ///< K_t at the previous step [N/m]
         bool sliding = false;
     };
     static Params make(const PairMaterial&, const PairGeometry&, const InteractionSpec& spec) {
         return {spec.tangential_stiffness_ratio, spec.friction_static, spec.friction_dynamic};
     }
     static Vec3 force(const Params& p, History& h, const Kinematics& k, const NormalLoad& load) {
+        const double kt = p.ratio * load.stiffness;
         rotate_onto_plane(h.force, k.n);
-        Vec3 trial = h.force - p.ratio * load.stiffness * k.dt * k.v_t;
+        if (kt < h.stiffness) h.force *= kt / h.stiffness;  // unloading: keep the spring's displacement
+        h.stiffness = kt;
+        Vec3 trial = h.force - kt * k.dt * k.v_t;
         const double cap = (h.sliding ? p.mu_dynamic : p.mu_static) * load.cap;
         const double size2 = trial.squaredNorm();
         h.sliding = size2 > cap * cap;

@@ -29,10 +29,10 @@ const std::vector<Law> kLaws{{NormalKind::HSD, TangentialKind::Linear},  {Normal
                              {NormalKind::LSD, TangentialKind::Coulomb}, {NormalKind::HLS, TangentialKind::Linear},
                              {NormalKind::HLS, TangentialKind::Coulomb}};
 
-TwoBodyResult impact(const Law& law, double eps, double theta_deg) {
+TwoBodyResult impact(const Law& law, double eps, double theta_deg, double mu = kMu) {
     InteractionSpec spec;
     spec.restitution = eps;
-    spec.friction_static = spec.friction_dynamic = kMu;
+    spec.friction_static = spec.friction_dynamic = mu;
     spec.lsd_clip_tension = true;
     const double th = theta_deg * cf::pi / 180;
     auto setup = collision_setup(choice(law.normal, law.tangential), spec, kSphere, std::nullopt, kSpeed * std::cos(th),
@@ -68,16 +68,21 @@ BOOST_AUTO_TEST_CASE(gross_sliding_tangential_restitution_and_spin) {
 }
 
 BOOST_AUTO_TEST_CASE(elastic_oblique_impact_gains_no_energy) {
-    for (const Law& law : kLaws) {
-        double worst = -1;
-        int worst_theta = 0;
-        for (int theta = 5; theta <= 85; theta += 5) {
-            const auto r = impact(law, 1.0, theta);
-            const double gain = (r.energy_after - r.energy_before) / r.energy_before;
-            if (gain > worst) worst = gain, worst_theta = theta;
-            BOOST_CHECK_MESSAGE(gain <= 1e-6, name(law, theta) << ": kinetic energy grew by " << gain << " of E0");
+    // test 4's mu = 0.092, and a rough mu = 0.5 that keeps most angles in partial slip (tangential compliance)
+    for (const double mu : {kMu, 0.5}) {
+        for (const Law& law : kLaws) {
+            double worst = -1;
+            int worst_theta = 0;
+            for (int theta = 5; theta <= 85; theta += 5) {
+                const auto r = impact(law, 1.0, theta, mu);
+                const double gain = (r.energy_after - r.energy_before) / r.energy_before;
+                if (gain > worst) worst = gain, worst_theta = theta;
+                BOOST_CHECK_MESSAGE(gain <= 1e-6, name(law, theta) << ", mu = " << mu << ": kinetic energy grew by " << gain
+                                                                   << " of E0");
+            }
+            BOOST_TEST_MESSAGE(name(law, worst_theta) << ", mu = " << mu
+                                                      << ": largest relative energy change (E'-E)/E over 5..85 deg = "
+                                                      << worst << " (tol +1e-6)");
         }
-        BOOST_TEST_MESSAGE(name(law, worst_theta) << ": largest relative energy change (E'-E)/E over 5..85 deg = " << worst
-                                                  << " (tol +1e-6)");
     }
 }
