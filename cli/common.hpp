@@ -1,0 +1,104 @@
+// Shared pieces of the command line: error handling, JSON output, atomic file writes, and the contact
+// parameter flags (law choice, materials, contact knobs, kinematics) that `collide`, `force-curve` and
+// other commands share, with their JSON config file (`--config FILE.json`, keys = flag names without the
+// leading dashes; flags given on the command line win).
+#pragma once
+
+#include "contact_laws/registry.hpp"
+#include "verification/two_body.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace soildem::cli {
+
+using json = nlohmann::json;
+
+/// Parses and runs; every error (CLI11, InvalidParameter, IncompatibleModel, runtime_error, ...) becomes one
+/// line "soildem: error: ..." on stderr and a non-zero return value (2 for usage/parameter errors, 1 else).
+int run_guarded(CLI::App& app, int argc, char** argv);
+
+/// Prints `j` to stdout (pretty, one trailing newline) and nothing else.
+void print_json(const json& j);
+
+/// Writes `content` to `path` atomically: to `path.tmp` first, then renamed over `path`.
+/// Throws std::runtime_error naming the file when it cannot be written.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+/// Renames `path.tmp` over `path` (for files another program wrote to `path.tmp`).
+void commit_tmp_file(const std::string& path);
+
+/// A number as text that reads back to the same double ("%.17g" trimmed to the shortest exact form).
+std::string format_number(double);
+
+/// Everything a two-body contact needs, resolved from the flags: the model, the bodies and the kinematics.
+struct ContactSetup {
+    ModelChoice model;
+    InteractionSpec spec;
+    Body first;
+    std::optional<Body> second;  ///< empty: a flat wall
+    Material wall{kInfinity, 0.25, 1.0};
+    double v_normal = 0, v_tangential = 0, spin = 0, dt = 0;
+
+    PairMaterial pair_material() const;
+    PairGeometry pair_geometry() const;
+};
+
+/// The shared flags. Register them on a subcommand, then (in its callback) call resolve().
+class ContactOptions {
+public:
+    enum class Kinematics { Collision, PathRate };
+
+    /// Adds the law, material, contact and kinematics flags and --config to `app`.
+    /// `Collision`: --speed, --tangential-speed | --angle, --spin, --dt;  `PathRate`: --speed only (the rate
+    /// at which a prescribed path is driven).
+    void add_to(CLI::App* app, Kinematics kinematics);
+
+    /// Registers a command's own option so that --config can set it too.
+    template <class T>
+    CLI::Option* add(CLI::App* app, const std::string& name, T& value, const std::string& help) {
+        CLI::Option* opt = app->add_option("--" + name, value, help)->capture_default_str();
+        entries_[name] = {opt, [&value](const json& j) { value = j.get<T>(); }};
+        return opt;
+    }
+    CLI::Option* add_flag(CLI::App* app, const std::string& name, bool& value, const std::string& help);
+
+    /// Whether the flag was given on the command line or in the config file.
+    bool given(const std::string& name) const;
+
+    /// Loads --config (if any), applies the defaults that depend on other flags, validates everything and
+    /// returns the setup. Throws InvalidParameter / IncompatibleModel / std::runtime_error.
+    ContactSetup resolve();
+
+private:
+    void load_config();
+
+    struct Entry {
+        CLI::Option* option = nullptr;
+        std::function<void(const json&)> set;
+    };
+    std::map<std::string, Entry> entries_;
+    std::set<std::string> from_config_;
+    Kinematics kinematics_ = Kinematics::Collision;
+
+    std::string config_;
+    std::string combo_, normal_ = "HSD", tangential_ = "coulomb", cohesion_ = "none", rolling_ = "none";
+    double radius_ = 2.5e-3, radius2_ = 0;
+    double young_ = 1.4e6, poisson_ = 0.35, density_ = 2650;
+    double young2_ = 0, poisson2_ = 0, density2_ = 0;
+    bool wall_ = false;
+    double stiffness_ = 0, restitution_ = 0.5, friction_ = 0.75, friction_dynamic_ = 0.25;
+    double work_of_adhesion_ = 0, force_fraction_ = 0, stiffness_fraction_ = 0, adhesive_distance_ = 0;
+    double rolling_friction_ = 0;
+    double tangential_stiffness_ratio_ = 1.0, hls_floor_ = 0, rolling_damping_ratio_ = 1.0;
+    bool lsd_clip_tension_ = false;
+    double speed_ = 0.5, tangential_speed_ = 0, angle_ = 0, spin_ = 0, dt_ = 0;
+};
+
+}  // namespace soildem::cli

@@ -1,0 +1,110 @@
+// `soildem repose`: one lifted-cylinder angle-of-repose run (repose/), its figures as text or JSON, and
+// its HDF5 + XDMF + PNG files.
+#ifdef SOILDEM_HAVE_REPOSE
+
+#include "commands.hpp"
+#include "common.hpp"
+
+#include "repose/output.hpp"
+#include "repose/repose.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace soildem::cli {
+
+namespace {
+
+struct ReposeOptions {
+    std::string combo, config, out = "repose.h5", png;
+    std::string rolling;
+    unsigned long seed = 1;
+    int threads = -1;
+    double rolling_friction = -1;
+    bool json = false, quiet = false, no_png = false;
+};
+
+/// The progress line: stage and simulated time, redrawn in place on a terminal, a line every ~2 s otherwise.
+ProgressFn progress_printer(bool quiet) {
+    if (quiet) return {};
+    const bool tty = isatty(fileno(stderr));
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+    return [tty, last](const std::string& stage, double t, double e) {
+        const auto now = std::chrono::steady_clock::now();
+        const bool done = stage == "done";
+        if (!done && now - *last < std::chrono::milliseconds(tty ? 200 : 2000)) return;
+        *last = now;
+        std::fprintf(stderr, "%s[%-6s] t = %6.3f s simulated, kinetic energy %.2e J/particle%s", tty ? "\r" : "",
+                     stage.c_str(), t, e, tty && !done ? "" : "\n");
+        std::fflush(stderr);
+    };
+}
+
+void run(const ReposeOptions& o) {
+    ReposeConfig cfg;
+    if (!o.config.empty()) cfg = load_config(o.config);
+    if (!o.combo.empty()) {
+        const RollingKind keep = cfg.model.rolling;
+        cfg.model = parse_combination(o.combo);
+        if (o.combo.find("+rolling-") == std::string::npos) cfg.model.rolling = keep;
+    }
+    if (!o.rolling.empty()) cfg.model.rolling = parse_rolling(o.rolling);
+    if (o.rolling_friction >= 0)
+        for (InteractionSpec* s : {&cfg.particle_particle, &cfg.particle_cylinder, &cfg.particle_base})
+            s->rolling_friction = o.rolling_friction;
+    cfg.seed = o.seed;
+    if (o.threads >= 0) cfg.numerics.threads = o.threads;
+    validate(cfg);
+    // refuse to start a run whose files could not be written
+    const std::filesystem::path out(o.out);
+    if (out.has_parent_path() && !std::filesystem::exists(out.parent_path()))
+        throw std::runtime_error("output folder '" + out.parent_path().string() + "' does not exist");
+
+    const ReposeResult r = run_repose(cfg, progress_printer(o.quiet || o.json));
+    write_repose_hdf5(o.out, cfg, r);
+    std::string png = o.png;
+    if (png.empty()) png = std::filesystem::path(o.out).replace_extension(".png").string();
+    bool drew = false;
+    if (!o.no_png) drew = write_heap_png(png, cfg, r, to_string(cfg.model) + "  seed " + std::to_string(cfg.seed));
+
+    json figures = result_json(r);
+    if (o.json) {
+        print_json(figures);
+        return;
+    }
+    std::cout << "combination            " << to_string(cfg.model) << " (paper id " << paper_id(cfg.model) << ")\n";
+    for (const auto& [key, value] : figures.items()) {
+        std::string v = value.is_number_float() ? format_number(value.get<double>()) : value.dump();
+        std::printf("%-22s %s\n", key.c_str(), v.c_str());
+    }
+    std::cout << "results                " << o.out << " (+ .xdmf)" << (drew ? ", " + png : std::string()) << "\n";
+}
+
+}  // namespace
+
+void add_repose_command(CLI::App& app) {
+    auto opts = std::make_shared<ReposeOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "repose", "Lifted-cylinder angle-of-repose test (cylinder 50 x 60 mm on a 130 mm base, 5 mm spheres, lift 0.1 m/s)");
+    cmd->add_option("--combo", opts->combo, "combination: paper name (HSD-coulomb-JKR) or id (3.2.3); default HSD-linear-linear");
+    cmd->add_option("--config", opts->config, "JSON parameter file (see soils/scenarios/)");
+    cmd->add_option("--seed", opts->seed, "random seed of the fill")->capture_default_str();
+    cmd->add_option("--out", opts->out, "HDF5 result file (an .xdmf and a .png are written beside it)")->capture_default_str();
+    cmd->add_option("--png", opts->png, "heap picture (default: --out with .png)");
+    cmd->add_flag("--no-png", opts->no_png, "do not draw the heap picture");
+    cmd->add_option("--rolling", opts->rolling, "rolling resistance none|A|C (overrides the file)");
+    cmd->add_option("--rolling-friction", opts->rolling_friction, "rolling friction mu_r of every contact (overrides the file)");
+    cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = all)");
+    cmd->add_flag("--json", opts->json, "print the figures as JSON only");
+    cmd->add_flag("--quiet", opts->quiet, "no progress line");
+    cmd->callback([opts] { run(*opts); });
+}
+
+}  // namespace soildem::cli
+
+#endif
