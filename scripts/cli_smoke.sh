@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# End-to-end checks of the `soildem` command line (what a user sees): outputs, files, refusals.
+#   scripts/cli_smoke.sh [path/to/soildem]
+set -uo pipefail
+soildem="${1:-build/soildem}"
+tmp="$(mktemp -d -t soildem-cli.XXXXXX)"
+trap 'rm -rf "$tmp"' EXIT
+passed=0 failed=0
+
+check() {  # check NAME COMMAND...: passes when the command succeeds
+  local name="$1"; shift
+  if "$@" >"$tmp/out" 2>"$tmp/err"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "cli_smoke: FAIL $name" >&2
+    sed 's/^/  | /' "$tmp/out" "$tmp/err" >&2
+  fi
+}
+refused() {  # refused PATTERN ARGS...: soildem exits non-zero, stdout empty, one stderr line matching PATTERN
+  local pattern="$1"; shift
+  ! "$soildem" "$@" >"$tmp/r_out" 2>"$tmp/r_err" && [[ ! -s "$tmp/r_out" ]] &&
+    [[ $(wc -l <"$tmp/r_err") -eq 1 ]] && grep -q -- "$pattern" "$tmp/r_err"
+}
+in_range() { awk -v x="$1" -v lo="$2" -v hi="$3" 'BEGIN { exit !(x >= lo && x <= hi) }'; }
+json_value() { sed -n "s/^ *\"$1\": *\([^,]*\),\{0,1\}$/\1/p" "$2"; }
+
+check "laws lists 17 combinations" bash -c "'$soildem' laws | grep -cE '^  [123]\.[123]\.[123] ' | grep -qx 17"
+check "laws lists the rules" bash -c "'$soildem' laws | grep -q 'requires the Hertzian normal model'"
+check "laws --json" bash -c "'$soildem' laws --json | grep -q '\"3.3.3\"'"
+
+check "collide --json" "$soildem" collide --json
+cp "$tmp/out" "$tmp/collide.json"
+keys="$(grep -o '^  "[a-z_A-Z]*"' "$tmp/collide.json" | tr -d ' "' | sort | tr '\n' ' ')"
+check "collide --json keys" test "$keys" = "contact_time_s max_normal_force_N max_overlap_m rebound_spin_rad_s restitution stuck tangential_restitution "
+check "collide HSD restitution = 0.5" in_range "$(json_value restitution "$tmp/collide.json")" 0.49 0.51
+check "collide text" bash -c "'$soildem' collide --combo 1.1.1 --wall | grep -q '^stuck  *false'"
+check "collide oblique Mindlin-JKR" "$soildem" collide --combo HSD-mindlin-JKR --work-of-adhesion 0.2 --speed 1 --angle 30 --json
+
+echo '{"combo": "2.1.1", "young": 5e6, "restitution": 0.8, "speed": 0.3}' >"$tmp/c.json"
+check "collide --config" "$soildem" collide --config "$tmp/c.json" --json
+check "HLS restitution from config = 0.8" in_range "$(json_value restitution "$tmp/out")" 0.79 0.81
+check "flags override the config" bash -c "'$soildem' collide --config '$tmp/c.json' --restitution 0.3 --json | grep -q '\"restitution\": 0.[23]'"
+
+check "collide --series" "$soildem" collide --series "$tmp/s.csv"
+check "series CSV" bash -c "head -1 '$tmp/s.csv' | grep -q '^t_s,overlap_m,normal_force_N' && [[ \$(wc -l <'$tmp/s.csv') -gt 100 ]] && [[ ! -e '$tmp/s.csv.tmp' ]]"
+
+check "refuses LSD-mindlin with the rule" refused "Mindlin-Deresiewicz tangential requires the Hertzian" collide --normal LSD --tangential mindlin
+check "refuses HLS-JKR with the rule" refused "JKR cohesion requires the Hertzian" collide --combo HLS-coulomb-JKR
+check "refuses poisson 0.6" refused "poisson" collide --poisson 0.6
+check "refuses young -1" refused "young" collide --young -1
+check "refuses radius 0" refused "radius" collide --radius 0
+check "refuses restitution 1.5" refused "restitution" collide --restitution 1.5
+check "refuses an unknown law" refused "unknown cohesion law" collide --cohesion glue
+check "refuses an unknown flag" refused "not expected" collide --bogus 1
+check "refuses an unknown config key" refused "unknown key" collide --config <(echo '{"yung": 1}')
+
+check "force-curve CSV" "$soildem" force-curve --combo HSD-coulomb-JKR --work-of-adhesion 9.5 --out "$tmp/f.csv"
+check "force-curve JKR pulls" bash -c "awk -F, 'NR > 1 && \$5 < -0.05 { n++ } END { exit !(n > 10) }' '$tmp/f.csv'"
+check "force-curve tangential" "$soildem" force-curve --normal HSD --tangential mindlin --cohesion none --path tangential --out "$tmp/t.csv"
+if command -v gnuplot >/dev/null; then
+  check "force-curve PNG" "$soildem" force-curve --normal HLS --tangential none --cohesion none --png "$tmp/f.png"
+  check "PNG file" bash -c "head -c 4 '$tmp/f.png' | grep -q PNG && [[ ! -e '$tmp/f.png.tmp' ]]"
+fi
+
+echo "cli_smoke: $passed passed, $failed failed"
+[[ $failed -eq 0 ]]
