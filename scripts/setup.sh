@@ -27,8 +27,6 @@ else
   echo "setup: all packages present"
 fi
 
-# scripts/cmake/enable_c.cmake enables C right after project(): FindHDF5 try-compiles a C file.
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" \
-  -DCMAKE_PROJECT_INCLUDE="$root/scripts/cmake/enable_c.cmake"
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type"
 cmake --build "$build_dir" -j"$jobs"
 echo "setup: built $build_type into $build_dir"
