@@ -118,14 +118,14 @@ void ContactOptions::add_to(CLI::App* app, Kinematics kinematics) {
     add(app, "rolling", rolling_, "rolling resistance: none | A | C")->group(law);
 
     add(app, "radius", radius_, "radius of body 1 [m] (Table 3: diameter 5 mm)")->group(mat);
-    auto* r2 = add(app, "radius2", radius2_, "radius of body 2 [m] (default: --radius)")->group(mat);
+    auto* r2 = add(app, "radius2", radius2_, "radius of body 2 [m] (default: --radius)")->group(mat)->default_str("");
     add_flag(app, "wall", wall_, "body 2 is a flat wall (rigid unless --young2 is given)")->group(mat)->excludes(r2);
     add(app, "young", young_, "Young's modulus of body 1 [Pa]")->group(mat);
     add(app, "poisson", poisson_, "Poisson's ratio of body 1, in (-1, 0.5]")->group(mat);
     add(app, "density", density_, "density of body 1 [kg/m^3]")->group(mat);
-    add(app, "young2", young2_, "Young's modulus of body 2 or the wall [Pa] (default: --young; wall: rigid)")->group(mat);
-    add(app, "poisson2", poisson2_, "Poisson's ratio of body 2 or the wall (default: --poisson; wall: 0.25)")->group(mat);
-    add(app, "density2", density2_, "density of body 2 [kg/m^3] (default: --density)")->group(mat);
+    add(app, "young2", young2_, "Young's modulus of body 2 or the wall [Pa] (default: --young; wall: rigid)")->group(mat)->default_str("");
+    add(app, "poisson2", poisson2_, "Poisson's ratio of body 2 or the wall (default: --poisson; wall: 0.25)")->group(mat)->default_str("");
+    add(app, "density2", density2_, "density of body 2 [kg/m^3] (default: --density)")->group(mat)->default_str("");
 
     add(app, "stiffness", stiffness_, "normal stiffness K of LSD/HLS [N/m] (0: from E*L)")->group(knob);
     add(app, "restitution", restitution_, "coefficient of restitution, in (0, 1]")->group(knob);

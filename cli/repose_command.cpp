@@ -22,7 +22,8 @@ namespace {
 
 struct ReposeOptions {
     std::string combo, config, out = "repose.h5", png;
-    std::string rolling;
+    std::string rolling, dump_fill;
+    long benchmark_steps = -1;
     unsigned long seed = 1;
     int threads = -1;
     double rolling_friction = -1;
@@ -59,6 +60,7 @@ void run(const ReposeOptions& o) {
             s->rolling_friction = o.rolling_friction;
     cfg.seed = o.seed;
     if (o.threads >= 0) cfg.numerics.threads = o.threads;
+    if (o.benchmark_steps >= 0) cfg.numerics.benchmark_steps = o.benchmark_steps;
     validate(cfg);
     // refuse to start a run whose files could not be written
     const std::filesystem::path out(o.out);
@@ -66,6 +68,21 @@ void run(const ReposeOptions& o) {
         throw std::runtime_error("output folder '" + out.parent_path().string() + "' does not exist");
 
     const ReposeResult r = run_repose(cfg, progress_printer(o.quiet || o.json));
+    if (!o.dump_fill.empty()) {  // the packing after the fill: x y z radius [m], for a peer code's identical case
+        std::string text = "# x_m y_m z_m radius_m (soildem fill, " + to_string(cfg.model) + ", seed " +
+                           std::to_string(cfg.seed) + ")\n";
+        for (std::size_t i = 0; i < r.fill_position.size(); ++i)
+            text += format_number(r.fill_position[i].x()) + " " + format_number(r.fill_position[i].y()) + " " +
+                    format_number(r.fill_position[i].z()) + " " + format_number(r.fill_radius[i]) + "\n";
+        write_file_atomic(o.dump_fill, text);
+    }
+    if (cfg.numerics.benchmark_steps > 0) {  // the benchmark case has no heap to store
+        json j = result_json(r);
+        if (o.json) print_json(j);
+        else
+            for (const auto& [key, value] : j.items()) std::printf("%-30s %s\n", key.c_str(), value.dump().c_str());
+        return;
+    }
     write_repose_hdf5(o.out, cfg, r);
     std::string png = o.png;
     if (png.empty()) png = std::filesystem::path(o.out).replace_extension(".png").string();
@@ -100,6 +117,9 @@ void add_repose_command(CLI::App& app) {
     cmd->add_option("--rolling", opts->rolling, "rolling resistance none|A|C (overrides the file)");
     cmd->add_option("--rolling-friction", opts->rolling_friction, "rolling friction mu_r of every contact (overrides the file)");
     cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = all)");
+    cmd->add_option("--benchmark-steps", opts->benchmark_steps,
+                    "benchmark case: after the fill, time this many steps of the packing at rest and stop");
+    cmd->add_option("--dump-fill", opts->dump_fill, "write the packing after the fill (x y z r per line) to this file");
     cmd->add_flag("--json", opts->json, "print the figures as JSON only");
     cmd->add_flag("--quiet", opts->quiet, "no progress line");
     cmd->callback([opts] { run(*opts); });
