@@ -1,0 +1,167 @@
+#!/usr/bin/env bash
+# soildem against LAMMPS and LIGGGHTS on the identical case, one core each: the packing of soildem's
+# lifted-cylinder fill (soildem repose --dump-fill), at rest in the 50 mm cylinder on the floor z = 0, under
+# gravity, for the same number of steps at soildem's time step. soildem times its own benchmark part
+# (--benchmark-steps, after its fill); LAMMPS and LIGGGHTS report "Loop time" for `run N` on the packing
+# read from a data file. Figure: particle-steps per second = particles x steps / loop wall time,
+# the median of REPS runs (the machine is shared: the load average is recorded around every run).
+#
+# The peers' decks (scripts/bench/peers/*.in) say which of their models is the closest to soildem's
+# HSD-mindlin + rolling C, and where they differ. soildem's HSD-mindlin-JKR (the target model) is timed
+# for its own figure: Debian's LAMMPS JKR aborts with a neighbour-history overflow on this packing.
+#
+# usage: scripts/bench/peer_benchmark.sh
+#   env: SOILDEM (binary, default build/soildem), STEPS (default 20000), REPS (default 3), WORK (scratch dir)
+# Output: the table on stdout and in scripts/bench/results/peer_benchmark.md, the raw runs in
+# scripts/bench/results/peer/ (JSON and log excerpts). Written for soildem.
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+bin="${SOILDEM:-$root/build/soildem}"
+steps="${STEPS:-20000}"
+reps="${REPS:-3}"
+work="${WORK:-$(mktemp -d /tmp/soildem_peer.XXXXXX)}"
+raw="$here/results/peer"
+table="$here/results/peer_benchmark.md"
+mkdir -p "$raw" "$work"
+rm -f "$raw"/*.tsv
+export OMP_NUM_THREADS=1  # LAMMPS / LIGGGHTS are serial builds run without mpirun; soildem gets --threads
+
+load() { cut -d' ' -f1-3 /proc/loadavg; }
+median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
+rss_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.0f", $2/1024}' "$1"; }
+
+# ---- soildem: label|combo and flags ----------------------------------------------------------------------
+# the reference (first) case's packing and dt feed the peers
+cases=(
+    "HSD-mindlin-linear+C|--combo HSD-mindlin-linear --rolling C --rolling-friction 0.1"
+    "HSD-mindlin-none+C|--combo HSD-mindlin-none --rolling C --rolling-friction 0.1"
+    "HSD-mindlin-none+A|--combo HSD-mindlin-none --rolling A --rolling-friction 0.1"
+    "HSD-coulomb-linear|--combo HSD-coulomb-linear"
+    "LSD-coulomb-linear|--combo LSD-coulomb-linear"
+    "HSD-mindlin-JKR|--combo HSD-mindlin-JKR"
+    "HSD-mindlin-JKR+C|--combo HSD-mindlin-JKR --rolling C --rolling-friction 0.1"
+)
+
+# one soildem run: label flags threads rep -> a line in $raw/soildem.tsv
+soildem_run() {
+    local label="$1" flags="$2" threads="$3" rep="$4"
+    local tag="${label//+/_}.t$threads.r$rep" l0
+    l0=$(load)
+    # shellcheck disable=SC2086
+    /usr/bin/time -v -o "$work/$tag.time" "$bin" repose $flags --threads "$threads" --benchmark-steps "$steps" \
+        --dump-fill "$work/$tag.fill" --json --quiet > "$raw/soildem.$tag.json"
+    jq -r --arg label "$label" --arg t "$threads" --arg l0 "$l0" --arg l1 "$(load)" --arg rss "$(rss_mb "$work/$tag.time")" \
+        '[$label, $t, .particles_inserted, .dt_s, .benchmark_wall_time_s, .benchmark_particle_steps_per_s, $rss, $l0, $l1] | @tsv' \
+        "$raw/soildem.$tag.json" >> "$raw/soildem.tsv"
+    tail -1 "$raw/soildem.tsv" >&2
+}
+
+echo "== soildem ($steps steps, $reps runs each), scratch $work" >&2
+for rep in $(seq 1 "$reps"); do  # interleaved, so a burst of load hits every case alike
+    for c in "${cases[@]}"; do soildem_run "${c%%|*}" "${c#*|}" 1 "$rep"; done
+done
+ref="${cases[0]%%|*}"
+ref_tag="${ref//+/_}.t1.r1"
+dt=$(jq -r .dt_s "$raw/soildem.$ref_tag.json")
+n_ref=$(jq -r .particles_inserted "$raw/soildem.$ref_tag.json")
+cp "$work/$ref_tag.fill" "$raw/packing.txt"
+python3 "$here/peers/fill_to_data.py" "$work/$ref_tag.fill" "$work/lammps.data" --types 1 >/dev/null
+python3 "$here/peers/fill_to_data.py" "$work/$ref_tag.fill" "$work/liggghts.data" --types 2 >/dev/null
+
+# ---- peers on the reference packing -----------------------------------------------------------------------
+# code rep -> a line in $raw/peers.tsv: code atoms_start atoms_end loop_s psteps rss load0 load1
+peer_run() {
+    local code="$1" rep="$2" l0 log exe deck data extra=()
+    case "$code" in
+        LAMMPS) exe=lmp; deck="$here/peers/lammps_granular.in"; data="$work/lammps.data" ;;
+        LIGGGHTS) exe=liggghts; deck="$here/peers/liggghts_gran.in"; data="$work/liggghts.data" ;;
+        LIGGGHTS-cdt) exe=liggghts; deck="$here/peers/liggghts_gran.in"; data="$work/liggghts.data"; extra=(-var rolling cdt) ;;
+    esac
+    log="$work/$code.r$rep.log"
+    l0=$(load)
+    /usr/bin/time -v -o "$work/$code.r$rep.time" "$exe" -in "$deck" -var data "$data" -var dt "$dt" -var steps "$steps" \
+        "${extra[@]}" -log "$log" -screen none
+    local loop atoms_end
+    loop=$(awk '/^Loop time of/ {print $4}' "$log")
+    atoms_end=$(awk '/^Loop time of/ {for (i = 1; i <= NF; ++i) if ($i == "with") print $(i+1)}' "$log")
+    grep -E "^Loop time|Neighbor list builds|Dangerous builds|^ *$steps +[0-9]+ " "$log" > "$raw/$code.r$rep.log.txt" || true
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$code" "$n_ref" "$atoms_end" "$loop" \
+        "$(python3 -c "print($atoms_end * $steps / $loop)")" "$(rss_mb "$work/$code.r$rep.time")" "$l0" "$(load)" >> "$raw/peers.tsv"
+    tail -1 "$raw/peers.tsv" >&2
+}
+peers=(LAMMPS LIGGGHTS LIGGGHTS-cdt)
+echo "== peers on the $ref packing ($n_ref particles), dt = $dt s" >&2
+for rep in $(seq 1 "$reps"); do
+    for code in "${peers[@]}"; do peer_run "$code" "$rep"; done
+done
+
+# ---- soildem, two threads, once ----------------------------------------------------------------------------
+echo "== soildem --threads 2" >&2
+soildem_run "$ref" "${cases[0]#*|}" 2 1
+
+# ---- table ---------------------------------------------------------------------------------------------------
+med_s() { awk -F'\t' -v l="$1" -v t="$2" '$1 == l && $2 == t {print $6}' "$raw/soildem.tsv" | median; }
+med_p() { awk -F'\t' -v c="$1" '$1 == c {print $5}' "$raw/peers.tsv" | median; }
+lammps=$(med_p LAMMPS)
+liggghts=$(med_p LIGGGHTS)
+liggghts_cdt=$(med_p LIGGGHTS-cdt)
+fmt() { python3 -c "print(f'{$1/1e6:.2f}e6')"; }
+ratio() { python3 -c "print(f'{$1/$2:.2f}')"; }
+{
+    echo "# Peer benchmark: soildem vs LAMMPS vs LIGGGHTS, one core"
+    echo
+    echo "$(date -u +%Y-%m-%dT%H:%MZ), $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, shared machine."
+    echo "soildem $(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet -- repose contact_laws || echo ' + uncommitted changes in repose/ contact_laws/'),"
+    echo "LAMMPS $(lmp -h | sed -n "s/^Large-scale Atomic.*Simulator - //p" | head -1) (Debian lmp), $(cd "$work" && liggghts -h -log none 2>&1 | sed -n "s/^LIGGGHTS (Version \([^,]*\),.*/LIGGGHTS \1/p" | head -1)."
+    echo "Case: soildem's fill packing in the 50 mm cylinder on z = 0, gravity, $steps steps at dt = $dt s;"
+    echo "particle-steps/s = particles x steps / loop wall time, median of $reps runs (all runs in results/peer/*.tsv)."
+    echo "Each soildem model fills its own packing (counts differ slightly); the peers run the $ref packing ($n_ref particles)."
+    echo
+    echo "| code / model | particles | median particle-steps/s | min - max | soildem / LAMMPS | soildem / LIGGGHTS epsd2 | soildem / LIGGGHTS cdt | peak RSS [MB] |"
+    echo "|---|---|---|---|---|---|---|---|"
+    for c in "${cases[@]}"; do
+        l="${c%%|*}"
+        m=$(med_s "$l" 1)
+        range=$(awk -F'\t' -v l="$l" '$1 == l && $2 == 1 {print $6}' "$raw/soildem.tsv" | sort -g | awk 'NR==1{a=$1} {b=$1} END {printf "%.2fe6 - %.2fe6", a/1e6, b/1e6}')
+        n=$(awk -F'\t' -v l="$l" '$1 == l && $2 == 1 {print $3; exit}' "$raw/soildem.tsv")
+        rss=$(awk -F'\t' -v l="$l" '$1 == l && $2 == 1 {print $7}' "$raw/soildem.tsv" | median)
+        echo "| soildem $l | $n | $(fmt "$m") | $range | $(ratio "$m" "$lammps") | $(ratio "$m" "$liggghts") | $(ratio "$m" "$liggghts_cdt") | $rss |"
+    done
+    for code in "${peers[@]}"; do
+        m=$(med_p "$code")
+        range=$(awk -F'\t' -v c="$code" '$1 == c {print $5}' "$raw/peers.tsv" | sort -g | awk 'NR==1{a=$1} {b=$1} END {printf "%.2fe6 - %.2fe6", a/1e6, b/1e6}')
+        n=$(awk -F'\t' -v c="$code" '$1 == c {print $2 " -> " $3; exit}' "$raw/peers.tsv")
+        rss=$(awk -F'\t' -v c="$code" '$1 == c {print $6}' "$raw/peers.tsv" | median)
+        echo "| $code | $n | $(fmt "$m") | $range | | | | $rss |"
+    done
+    echo
+    one=$(med_s "$ref" 1)
+    two=$(med_s "$ref" 2)
+    echo "soildem $ref --threads 2 (one run): $(fmt "$two") particle-steps/s, speed-up $(ratio "$two" "$one") over the one-thread median."
+    echo
+    echo "Models (all: E = 1.4 MPa, nu = 0.35, density 2650, restitution 0.5, friction 0.75 particle-particle,"
+    echo "0.6 particle-wall, rolling friction 0.1 where rolling is on; decks in scripts/bench/peers/):"
+    echo
+    echo "- soildem X-Y-Z: normal-tangential-cohesion laws; 'linear' cohesion = linear adhesion (k_a 0.002, delta_a 0.25 mm),"
+    echo "  'none' = no cohesion (the peers have none); +C = rolling type C (elastic-plastic spring, Ai et al.),"
+    echo "  +A = rolling type A (constant moment). Walls: steel (E 200 GPa), cylinder 60 mm tall, base disk 130 mm."
+    echo "- LAMMPS: pair_style granular, hertz/material 1.4e6 e=0.5 0.35, damping tsuji, tangential mindlin NULL"
+    echo "  x_gamma_t 1.0 mu 0.75, rolling sds k 6.5 N/m gamma 0.1 N s/m mu_r 0.1; fix wall/gran granular, same law"
+    echo "  with E 2.8 MPa (wall/gran mixes the particle's E with itself: 2E gives the rigid-wall E*), mu 0.6,"
+    echo "  zplane 0 + zcylinder 0.025 (unbounded)."
+    echo "- LIGGGHTS: pair_style gran model hertz tangential history rolling_friction epsd2 (or cdt), soft_particles"
+    echo "  + hard_particles yes, wall type 2 (E 200 GPa, nu 0.3), primitive zplane 0 + zcylinder 0.025. LIGGGHTS warns"
+    echo "  that hertz/history/epsd2 is not in its compiled whitelist (generic kernel, 'up to 20%' slower); cdt is."
+    echo "- The peers start from the packing at rest with no contact history (the first steps re-equilibrate);"
+    echo "  soildem's timed steps continue its settled state."
+    echo
+    echo "Load average (1/5/15 min) at the start of each run:"
+    echo
+    echo "| run | load before | load after |"
+    echo "|---|---|---|"
+    awk -F'\t' '{print "| soildem " $1 " t" $2 " | " $8 " | " $9 " |"}' "$raw/soildem.tsv"
+    awk -F'\t' '{print "| " $1 " | " $7 " | " $8 " |"}' "$raw/peers.tsv"
+} > "$table"
+cat "$table"
