@@ -11,6 +11,8 @@
 #include "kinematics.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -35,7 +37,6 @@ struct InteractionSpec {
     double friction_dynamic = 0.25;    ///< mu_d, >= 0 (Table 3 soil-soil 0.25)
     double stiffness = 0;              ///< normal stiffness K of LSD/HLS [N/m]; 0 = from E*L (Rocky)
     double tangential_stiffness_ratio = 1.0; ///< r_K = K_t/K_n of the linear spring Coulomb limit
-    double sliding_speed = 1e-3;       ///< below this slip speed [m/s] a sliding contact may stick again
     double hls_floor = 0.0;            ///< lambda of HLS: unloading force floor lambda*K_nl*s (0 = Walton-Braun)
     bool lsd_clip_tension = false;     ///< LSD: clip the force at 0 (damping then solved for exact eps)
     double force_fraction = 0.0;       ///< f_c of constant cohesion: F_a = f_c g min(m1,m2)
@@ -109,9 +110,16 @@ struct InvalidParameter : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
+/// A value as short text that keeps small numbers readable (1e-09, not 0.000000).
+inline std::string format_value(double value) {
+    std::ostringstream out;
+    out << std::setprecision(6) << value;
+    return out.str();
+}
+
 inline void require(bool ok, const std::string& field, double value, const std::string& allowed) {
     if (!ok) {
-        throw InvalidParameter(field + " = " + std::to_string(value) + " is outside the allowed range " + allowed);
+        throw InvalidParameter(field + " = " + format_value(value) + " is outside the allowed range " + allowed);
     }
 }
 
@@ -128,7 +136,6 @@ inline void validate(const InteractionSpec& s, const std::string& who) {
             s.friction_dynamic, "[0, friction_static]");
     require(s.stiffness >= 0 && std::isfinite(s.stiffness), who + ".stiffness", s.stiffness, "[0, inf) N/m (0 = from E*L)");
     require(s.tangential_stiffness_ratio > 0, who + ".tangential_stiffness_ratio", s.tangential_stiffness_ratio, "(0, inf)");
-    require(s.sliding_speed >= 0, who + ".sliding_speed", s.sliding_speed, "[0, inf) m/s");
     require(s.hls_floor >= 0 && s.hls_floor < 1, who + ".hls_floor", s.hls_floor, "[0, 1)");
     require(s.force_fraction >= 0, who + ".force_fraction", s.force_fraction, "[0, inf)");
     require(s.stiffness_fraction >= 0 && s.stiffness_fraction <= 1, who + ".stiffness_fraction", s.stiffness_fraction, "[0, 1]");

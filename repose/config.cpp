@@ -119,6 +119,10 @@ ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
                 c.numerics.threads = rest["threads"].get<int>();
                 rest.erase("threads");
             }
+            if (rest.contains("benchmark_steps")) {
+                c.numerics.benchmark_steps = rest["benchmark_steps"].get<long>();
+                rest.erase("benchmark_steps");
+            }
             if (rest.contains("progress")) {
                 c.numerics.progress = rest["progress"].get<bool>();
                 rest.erase("progress");
@@ -153,6 +157,7 @@ nlohmann::json to_json(const ReposeConfig& c) {
     nlohmann::json n = write_fields(c.numerics, kNumericsFields);
     n["threads"] = c.numerics.threads;
     n["progress"] = c.numerics.progress;
+    n["benchmark_steps"] = c.numerics.benchmark_steps;
     j["numerics"] = n;
     return j;
 }
@@ -194,6 +199,7 @@ void validate(const ReposeConfig& c) {
     require(p.settle_max_time > p.settle_min_time, "protocol.settle_max_time", p.settle_max_time, "(settle_min_time, inf) s");
     require(p.lift_speed > 0 && p.lift_speed <= 10, "protocol.lift_speed", p.lift_speed, "(0, 10] m/s");
     require(p.lift_clearance >= 0, "protocol.lift_clearance", p.lift_clearance, "[0, inf) m");
+    require(c.numerics.benchmark_steps >= 0, "numerics.benchmark_steps", static_cast<double>(c.numerics.benchmark_steps), "[0, inf)");
     require(p.lift_max_height > 0, "protocol.lift_max_height", p.lift_max_height, "(0, inf) m");
     const Numerics& n = c.numerics;
     require(n.dt >= 0, "numerics.dt", n.dt, "[0, inf) s (0 = automatic)");

@@ -40,6 +40,8 @@ struct Numerics {
     int threads = 0;                    ///< OpenMP threads (0 = all)
     double max_overlap_fraction = 0.25; ///< stop with a diagnosis if an overlap exceeds this fraction of R
     bool progress = true;               ///< progress line on stderr
+    long benchmark_steps = 0;           ///< > 0: after the fill, time this many steps of the packing at rest
+                                        ///< in the cylinder and stop (no lift): the fixed benchmark case
 };
 
 struct ReposeConfig {

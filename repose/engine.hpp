@@ -50,6 +50,7 @@ public:
         base_reach_.assign(p_.size(), 0);
         r_max_ = 0;
         for (double r : p_.radius) r_max_ = std::max(r_max_, r);
+        alive_ = p_.count_alive();
     }
 
     /// Builds the neighbour list and the first forces; call once the walls are placed, before step().
@@ -58,6 +59,16 @@ public:
         rebuild();
         compute_forces();
     }
+
+    static int threads() {
+#ifdef _OPENMP
+        return omp_get_max_threads();
+#else
+        return 1;
+#endif
+    }
+    /// Sum over steps of the live particles: the work done, for particle-steps per second.
+    double particle_steps() const { return particle_steps_; }
 
     Particles& particles() { return p_; }
     const Particles& particles() const { return p_; }
@@ -76,6 +87,7 @@ public:
     void remove(std::size_t i) {
         if (!p_.alive[i]) return;
         p_.alive[i] = 0;
+        --alive_;
         p_.v[i].setZero();
         p_.w[i].setZero();
         p_.f[i].setZero();
@@ -87,6 +99,7 @@ public:
 
     /// Brings a removed (or not yet inserted) particle i into the run at x with velocity v.
     void place(std::size_t i, const Vec3& x, const Vec3& v) {
+        if (!p_.alive[i]) ++alive_;
         p_.alive[i] = 1;
         p_.x[i] = x;
         p_.v[i] = v;
@@ -109,6 +122,70 @@ public:
     }
 
     void step() {
+        kick_drift();
+        cylinder_.bottom += dt_ * cylinder_.velocity;
+        time_ += dt_;
+        ++steps_;
+        particle_steps_ += static_cast<double>(alive_);
+        remove_fallen();
+        if (need_rebuild_ || moved_beyond_skin()) rebuild();
+        compute_forces();
+        kick();
+    }
+
+    /// Compacts the arrays to the live particles (indices change; histories follow their pairs).
+    void compact() {
+        const std::size_t n = p_.size();
+        std::vector<int> new_index(n, -1);
+        Particles q;
+        std::vector<History> cyl, base;
+        std::vector<char> cyl_r, base_r;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!p_.alive[i]) continue;
+            new_index[i] = static_cast<int>(q.size());
+            q.x.push_back(p_.x[i]);
+            q.v.push_back(p_.v[i]);
+            q.w.push_back(p_.w[i]);
+            q.f.push_back(p_.f[i]);
+            q.torque.push_back(p_.torque[i]);
+            q.radius.push_back(p_.radius[i]);
+            q.inv_mass.push_back(p_.inv_mass[i]);
+            q.inv_inertia.push_back(p_.inv_inertia[i]);
+            q.species.push_back(p_.species[i]);
+            q.alive.push_back(1);
+            cyl.push_back(cyl_hist_[i]);
+            base.push_back(base_hist_[i]);
+            cyl_r.push_back(cyl_reach_[i]);
+            base_r.push_back(base_reach_[i]);
+        }
+        // the renumbering keeps order, so the pair list stays sorted by (i, j)
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < pair_i_.size(); ++k) {
+            const int a = new_index[pair_i_[k]], b = new_index[pair_j_[k]];
+            if (a < 0 || b < 0) continue;
+            pair_i_[kept] = a;
+            pair_j_[kept] = b;
+            hist_[kept] = hist_[k];
+            reach_[kept] = reach_[k];
+            ++kept;
+        }
+        pair_i_.resize(kept);
+        pair_j_.resize(kept);
+        hist_.resize(kept);
+        reach_.resize(kept);
+        slot_.resize(kept);
+        p_ = std::move(q);
+        cyl_hist_ = std::move(cyl);
+        base_hist_ = std::move(base);
+        cyl_reach_ = std::move(cyl_r);
+        base_reach_ = std::move(base_r);
+        need_rebuild_ = true;
+        x_at_build_ = p_.x;
+    }
+
+private:
+    // ---- integration (velocity Verlet: half kick + drift, forces, half kick) -------------------------------
+    [[gnu::flatten]] void kick_drift() {
         const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
         const double h = 0.5 * dt_;
 #pragma omp parallel for schedule(static)
@@ -118,12 +195,10 @@ public:
             p_.w[i] += h * p_.inv_inertia[i] * p_.torque[i];
             p_.x[i] += dt_ * p_.v[i];
         }
-        cylinder_.bottom += dt_ * cylinder_.velocity;
-        time_ += dt_;
-        ++steps_;
-        remove_fallen();
-        if (need_rebuild_ || moved_beyond_skin()) rebuild();
-        compute_forces();
+    }
+    [[gnu::flatten]] void kick() {
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+        const double h = 0.5 * dt_;
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (!p_.alive[i]) continue;
@@ -132,7 +207,6 @@ public:
         }
     }
 
-private:
     // ---- neighbour list -------------------------------------------------------------------------------
     bool moved_beyond_skin() const {
         const double limit2 = 0.25 * skin_ * skin_;
@@ -239,8 +313,10 @@ private:
         char active;
     };
 
+    // `flatten`: inline the whole law and Eigen's small-vector algebra into the loop body; GCC otherwise
+    // stops inlining in the files that compile many models at once, which halves the speed.
     /// One pair's contact, written to its slot (pure with respect to everything but the pair's history).
-    void pair_contact(std::size_t k) {
+    [[gnu::flatten]] void pair_contact(std::size_t k) {
         Slot& out = slot_[k];
         const int i = pair_i_[k], j = pair_j_[k];
         const Vec3 d = p_.x[j] - p_.x[i];
@@ -281,7 +357,7 @@ private:
     }
 
     /// A particle against a wall (closest point q, wall velocity), written to f and torque of i.
-    void wall_contact(std::size_t i, const Vec3& q, const Vec3& wall_v, const Params& prm, History& h, char& reached,
+    [[gnu::flatten]] void wall_contact(std::size_t i, const Vec3& q, const Vec3& wall_v, const Params& prm, History& h, char& reached,
                       double& worst) {
         const Vec3 d = q - p_.x[i];
         const double ri = p_.radius[i];
@@ -318,18 +394,26 @@ private:
             p_.f[i].setZero();
             p_.torque[i].setZero();
         }
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k));
         double worst = 0;
-        for (std::ptrdiff_t k = 0; k < m; ++k) {  // fixed order: deterministic sums
+        auto gather = [&](std::ptrdiff_t k) {  // fixed pair order: the sums are deterministic
             const Slot& s = slot_[k];
-            if (!s.active) continue;
+            if (!s.active) return;
             const int i = pair_i_[k], j = pair_j_[k];
             p_.f[i] += s.force;
             p_.f[j] -= s.force;
             p_.torque[i] += s.torque_i;
             p_.torque[j] += s.torque_j;
             worst = std::max(worst, s.overlap_ratio);
+        };
+        if (threads() == 1) {
+            for (std::ptrdiff_t k = 0; k < m; ++k) {  // same arithmetic, same order, one pass
+                pair_contact(static_cast<std::size_t>(k));
+                gather(k);
+            }
+        } else {
+#pragma omp parallel for schedule(static)
+            for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k));
+            for (std::ptrdiff_t k = 0; k < m; ++k) gather(k);
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
 #pragma omp parallel for schedule(static) reduction(max : worst)
@@ -357,6 +441,8 @@ private:
     double floor_ = -1e300;
     double time_ = 0;
     long steps_ = 0, rebuilds_ = 0;
+    double particle_steps_ = 0;
+    std::size_t alive_ = 0;
     std::size_t spilled_ = 0;
     bool need_rebuild_ = false;
 

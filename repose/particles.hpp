@@ -46,7 +46,7 @@ struct CylinderWall {
     bool present = true;
     /// Closest point of the wall to p.
     Vec3 closest(const Vec3& p) const {
-        const double r = std::hypot(p.x(), p.y());
+        const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
         const double z = std::clamp(p.z(), bottom, bottom + height);
         if (r == 0) return Vec3(radius, 0, z);
         return Vec3(p.x() * radius / r, p.y() * radius / r, z);
@@ -57,7 +57,7 @@ struct CylinderWall {
 struct BaseDisk {
     double radius = 65e-3;
     Vec3 closest(const Vec3& p) const {
-        const double r = std::hypot(p.x(), p.y());
+        const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
         if (r <= radius) return Vec3(p.x(), p.y(), 0);
         return Vec3(p.x() * radius / r, p.y() * radius / r, 0);
     }

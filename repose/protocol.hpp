@@ -170,10 +170,34 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
         for (std::size_t i = 0; i < p.size(); ++i)
             if (p.alive[i] && p.x[i].z() + p.radius[i] > pr.fill_height) engine.remove(i);
     }
+    engine.compact();  // drop the unused pool and the trimmed particles from every loop
     engine.cylinder().height = g.cylinder_height;
     res.particles_inserted = engine.particles().count_alive();
     const std::size_t spilled_while_filling = engine.spilled();
     res.fill_settled = settle("fill", res.fill_settle_time);
+
+    {
+        const Particles& q = engine.particles();
+        for (std::size_t i = 0; i < q.size(); ++i)
+            if (q.alive[i]) {
+                res.fill_position.push_back(q.x[i]);
+                res.fill_radius.push_back(q.radius[i]);
+            }
+    }
+    if (cfg.numerics.benchmark_steps > 0) {
+        const auto t0 = clock::now();
+        const double work0 = engine.particle_steps();
+        for (long k = 0; k < cfg.numerics.benchmark_steps; ++k) engine.step();
+        res.benchmark_wall_time = std::chrono::duration<double>(clock::now() - t0).count();
+        res.benchmark_particle_steps_per_s = (engine.particle_steps() - work0) / res.benchmark_wall_time;
+        res.steps = engine.steps();
+        res.simulated_time = engine.time();
+        res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
+#ifdef _OPENMP
+        res.threads = omp_get_max_threads();
+#endif
+        return res;
+    }
 
     // 2. lift at constant speed until the bottom clears the heap (and nothing is left inside)
     engine.cylinder().velocity = pr.lift_speed;
@@ -227,7 +251,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     res.steps = engine.steps();
     res.simulated_time = engine.time();
     res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
-    res.particle_steps_per_s = res.wall_time > 0 ? static_cast<double>(res.steps) * res.particles_inserted / res.wall_time : 0;
+    res.particle_steps_per_s = res.wall_time > 0 ? engine.particle_steps() / res.wall_time : 0;
 #ifdef _OPENMP
     res.threads = omp_get_max_threads();
 #endif

@@ -17,7 +17,7 @@ ReposeResult run_repose(const ReposeConfig& cfg, const ProgressFn& progress) {
     if (cfg.numerics.dt > 0) {
         const double bound = time_step_bound(cfg);
         require(cfg.numerics.dt <= bound, "numerics.dt", cfg.numerics.dt,
-                "(0, " + std::to_string(bound) + "] s: at least 10 steps per shortest contact (stable bound)");
+                "(0, " + format_value(bound) + "] s: at least 10 steps per shortest contact (stable bound)");
         dt = cfg.numerics.dt;
     }
 #ifdef _OPENMP

@@ -28,6 +28,11 @@ struct ReposeResult {
     double fill_settle_time = 0, lift_time = 0, final_settle_time = 0;  ///< [s] simulated, per stage
     bool fill_settled = false, final_settled = false;  ///< kinetic-energy threshold reached in time
     int threads = 1;
+    // the benchmark case (numerics.benchmark_steps > 0): the settled fill, timed for a fixed number of steps
+    double benchmark_wall_time = 0;       ///< [s]
+    double benchmark_particle_steps_per_s = 0;
+    std::vector<Vec3> fill_position;      ///< the packing after the fill (for a peer code's identical case)
+    std::vector<double> fill_radius;
     // final state of the particles on the base (carried ones excluded)
     std::vector<Vec3> position, velocity, angular_velocity;
     std::vector<double> radius;

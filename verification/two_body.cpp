@@ -214,7 +214,7 @@ TwoBodyResult run_two_body(const TwoBodySetup& setup) {
     if (setup.dt > 0) {
         const double bound = estimated_contact_time(setup) / 10;
         require(setup.dt <= bound, "dt", setup.dt,
-                "(0, " + std::to_string(bound) + "] s: at least 10 steps per contact (stable bound)");
+                "(0, " + format_value(bound) + "] s: at least 10 steps per contact (stable bound)");
     }
     return dispatch(setup.model, [&]<class Model>() { return run_model<Model>(setup); });
 }

@@ -34,6 +34,8 @@ struct JohnsonKendallRoberts {
         double k_hertz = 0;       ///< (4/3) E* sqrt(R*) (the part HSD already applies)
         double pull_off = 0;      ///< F_c = 1.5 pi w R* [N]
         double separation = 0;    ///< s_f < 0 [m]
+        double x_touch = 0;       ///< sqrt(a) where the surfaces touch (s = 0): (c R*)^(1/3)
+        double x_branch = 0;      ///< sqrt(a) at the branch point f'(x) = 0: (c R*/4)^(1/3)
     };
     struct History {
         bool neck = false;
@@ -50,30 +52,37 @@ struct JohnsonKendallRoberts {
         p.k_hertz = 4.0 / 3.0 * e * std::sqrt(r);
         p.pull_off = 1.5 * M_PI * w * r;
         p.separation = -0.75 * std::cbrt(M_PI * M_PI * w * w * r / (e * e));
+        p.x_touch = std::cbrt(p.c * r);
+        p.x_branch = std::cbrt(p.c * r / 4);
         return p;
     }
     static double range(const Params& p) { return -p.separation; }
 
-    /// Contact radius a(s) on the stable branch, or -1 when s < s_f (no root).
-    static double contact_radius(const Params& p, double s, double x_guess = 0) {
+    /// x = sqrt(a) on the stable branch for overlap s, or -1 when s < s_f (no root).
+    /// f(x) = x^4/R - c x - s is convex for x > 0 and the stable branch is its largest root. Newton converges
+    /// to it from any start right of the branch point x_b (f' > 0): from the right monotonically, from the
+    /// left after one step that lands right of the root. The last step's root is such a start (2-3 steps);
+    /// without one, x_hi = (R s+)^(1/4) + (c R)^(1/3) (f(x_hi) >= 0 by AM-GM) is.
+    static double contact_root(const Params& p, double s, double x_guess = 0) {
         if (s < p.separation) return -1;
-        // f(x) = x^4/R - c x - s, convex for x > 0; the stable branch is the largest root.
-        // Start right of it: x_hi = (R s+)^(1/4) + (c R)^(1/3) satisfies f(x_hi) >= 0 (AM-GM), so Newton
-        // descends monotonically; the last step's root, when still right of the new one, is a closer start.
         const double r = p.radius_eff;
-        auto f = [&](double x) { return x * x * x * x / r - p.c * x - s; };
-        double x = std::sqrt(std::sqrt(r * std::max(s, 0.0))) + std::cbrt(p.c * r);
-        if (x_guess > 0 && f(x_guess) >= 0 && x_guess < x) x = x_guess;
-        const double x_min = std::cbrt(p.c * r / 4);  // f'(x_min) = 0: the branch point
-        for (int i = 0; i < 100; ++i) {
-            const double df = 4 * x * x * x / r - p.c;
-            if (df <= 0) { x = x_min; break; }
-            const double step = f(x) / df;
+        double x = x_guess > p.x_branch ? x_guess : std::sqrt(std::sqrt(r * std::max(s, 0.0))) + p.x_touch;
+        for (int i = 0; i < 60; ++i) {
+            const double x3 = x * x * x;
+            const double df = 4 * x3 / r - p.c;
+            if (df <= 0) return p.x_branch;
+            const double step = (x3 * x / r - p.c * x - s) / df;
             x -= step;
-            if (x < x_min) { x = x_min; break; }
-            if (std::abs(step) <= 1e-14 * x) break;
+            if (x <= p.x_branch) return p.x_branch;
+            if (std::abs(step) <= 1e-13 * x) break;
         }
-        return x * x;
+        return x;
+    }
+
+    /// Contact radius a(s) on the stable branch [m], or -1 when s < s_f.
+    static double contact_radius(const Params& p, double s, double x_guess = 0) {
+        const double x = contact_root(p, s, x_guess);
+        return x < 0 ? -1 : x * x;
     }
 
     /// The full JKR force at contact radius a [N].
@@ -88,14 +97,15 @@ struct JohnsonKendallRoberts {
             h.neck = true;  // snap-in on touching
             h.x = 0;
         }
-        const double a = contact_radius(p, k.s, h.x);
-        if (a < 0) {
+        const double x = contact_root(p, k.s, h.x);
+        if (x < 0) {
             h = {};
             return {};
         }
-        h.x = std::sqrt(a);
+        h.x = x;
+        const double x3 = x * x * x;  // a^(3/2)
         const double sp = std::max(k.s, 0.0);
-        const double f = jkr_force(p, a) - p.k_hertz * sp * std::sqrt(sp);
+        const double f = 4 * p.young_eff * x3 * x3 / (3 * p.radius_eff) - p.adhesion * x3 - p.k_hertz * sp * std::sqrt(sp);
         return {f, p.pull_off, true};
     }
 };
