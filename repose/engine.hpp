@@ -79,6 +79,11 @@ public:
     long steps() const { return steps_; }
     long rebuilds() const { return rebuilds_; }
     std::size_t pairs() const { return pair_i_.size(); }
+    std::size_t contacts() const {
+        std::size_t n = 0;
+        for (const Slot& s : slot_) n += s.active != 0;
+        return n;
+    }
     /// Particles below this height are removed and counted as spilled.
     void set_floor(double z) { floor_ = z; }
     std::size_t spilled() const { return spilled_; }
@@ -122,7 +127,7 @@ public:
     }
 
     void step() {
-        kick_drift();
+        kick<true>();
         cylinder_.bottom += dt_ * cylinder_.velocity;
         time_ += dt_;
         ++steps_;
@@ -130,7 +135,7 @@ public:
         remove_fallen();
         if (need_rebuild_ || moved_beyond_skin()) rebuild();
         compute_forces();
-        kick();
+        kick<false>();
     }
 
     /// Compacts the arrays to the live particles (indices change; histories follow their pairs).
@@ -185,17 +190,8 @@ public:
 
 private:
     // ---- integration (velocity Verlet: half kick + drift, forces, half kick) -------------------------------
-    [[gnu::flatten]] void kick_drift() {
-        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
-        const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-            if (!p_.alive[i]) continue;
-            p_.v[i] += h * (p_.f[i] * p_.inv_mass[i] + gravity_);
-            p_.w[i] += h * p_.inv_inertia[i] * p_.torque[i];
-            p_.x[i] += dt_ * p_.v[i];
-        }
-    }
+    /// Half kick of velocities and spins; with Drift, then the positions' full step.
+    template <bool Drift>
     [[gnu::flatten]] void kick() {
         const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
         const double h = 0.5 * dt_;
@@ -204,6 +200,7 @@ private:
             if (!p_.alive[i]) continue;
             p_.v[i] += h * (p_.f[i] * p_.inv_mass[i] + gravity_);
             p_.w[i] += h * p_.inv_inertia[i] * p_.torque[i];
+            if constexpr (Drift) p_.x[i] += dt_ * p_.v[i];
         }
     }
 
@@ -416,13 +413,29 @@ private:
             for (std::ptrdiff_t k = 0; k < m; ++k) gather(k);
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
+        // cheap bounds first: most particles are nowhere near a wall
+        const double wall_reach = r_max_ + wall_range_;
+        const double inner2 = cylinder_.radius > wall_reach ? (cylinder_.radius - wall_reach) * (cylinder_.radius - wall_reach) : -1;
+        const double outer2 = (cylinder_.radius + wall_reach) * (cylinder_.radius + wall_reach);
+        const double cyl_lo = cylinder_.bottom - wall_reach, cyl_hi = cylinder_.bottom + cylinder_.height + wall_reach;
 #pragma omp parallel for schedule(static) reduction(max : worst)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (!p_.alive[i]) continue;
             const int sp = p_.species[i];
-            if (cylinder_.present)
-                wall_contact(i, cylinder_.closest(p_.x[i]), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst);
-            wall_contact(i, base_.closest(p_.x[i]), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst);
+            const Vec3& x = p_.x[i];
+            const double r2 = x.x() * x.x() + x.y() * x.y();
+            if (cylinder_.present && x.z() > cyl_lo && x.z() < cyl_hi && r2 > inner2 && r2 < outer2)
+                wall_contact(i, cylinder_.closest(x), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst);
+            else if (cyl_reach_[i]) {
+                cyl_hist_[i] = History{};
+                cyl_reach_[i] = 0;
+            }
+            if (x.z() < wall_reach)
+                wall_contact(i, base_.closest(x), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst);
+            else if (base_reach_[i]) {
+                base_hist_[i] = History{};
+                base_reach_[i] = 0;
+            }
         }
         if (!(worst <= max_overlap_fraction_))
             throw Unstable("an overlap reached " + std::to_string(worst * 100) + " % of a radius at t = " +

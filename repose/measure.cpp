@@ -20,23 +20,34 @@ HeapMeasurement measure_heap(const std::vector<Vec3>& position, const std::vecto
     double outermost = 0;
     for (std::size_t i = 0; i < position.size(); ++i) {
         const Vec3& x = position[i];
-        const double r = std::hypot(x.x(), x.y()), top = x.z() + radius[i];
-        outermost = std::max(outermost, r + radius[i]);
+        const double R = radius[i];
+        const double r = std::hypot(x.x(), x.y()), top = x.z() + R;
+        outermost = std::max(outermost, r + R);
         if (r <= d) m.height = std::max(m.height, top);
-        const int b = static_cast<int>(r / bin);
-        if (b < bins && !(top <= m.profile_z[b])) m.profile_z[b] = top;
+        // the sphere's upper surface over every bin it spans (a bin near the axis is a small annulus that
+        // few centres fall in; without this its "highest particle" could be a low one)
+        const int b0 = std::max(0, static_cast<int>((r - R) / bin)), b1 = std::min(bins - 1, static_cast<int>((r + R) / bin));
+        for (int b = b0; b <= b1; ++b) {
+            const double off = m.profile_r[b] - r;
+            if (std::abs(off) > R) continue;
+            const double z = x.z() + std::sqrt(R * R - off * off);
+            if (!(z <= m.profile_z[b])) m.profile_z[b] = z;
+        }
     }
     m.angle_height_deg = std::atan(2 * m.height / g.base_diameter) * 180 / M_PI;
     m.reached_base_edge = spilled > 0 || outermost > base_r - d;
     m.collapsed = m.height < 0.9 * g.fill_height;
 
-    double top = 0;
-    for (double z : m.profile_z)
-        if (z > top) top = z;
+    double top = 0, r_peak = 0;
+    for (int b = 0; b < bins; ++b)
+        if (m.profile_z[b] > top) {
+            top = m.profile_z[b];
+            r_peak = m.profile_r[b];
+        }
     std::vector<double> rs, zs;
-    for (int b = 0; b < bins; ++b) {
+    for (int b = 0; b < bins; ++b) {  // the flank: outside the peak, between 20 % and 80 % of its height
         const double z = m.profile_z[b];
-        if (z >= 0.2 * top && z <= 0.8 * top) {
+        if (m.profile_r[b] > r_peak && z >= 0.2 * top && z <= 0.8 * top) {
             rs.push_back(m.profile_r[b]);
             zs.push_back(z);
         }

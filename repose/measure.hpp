@@ -1,8 +1,9 @@
 // Measuring a heap on the base disk: the paper's height method and a flank fit.
 //  (a) H = height of the highest particle top within one particle diameter of the axis ("central rod");
 //      phi_H = atan(2H/D), D the base diameter (the paper's definition).
-//  (b) surface profile: highest particle top in radial bins of half a diameter, over all azimuths; a least-
-//      squares line z = a + b r through the bins whose height lies within [20 %, 80 %] of the profile's top;
+//  (b) surface profile: highest point of any particle's surface over each radial bin (half a diameter wide,
+//      all azimuths); a least-squares line z = a + b r through the bins outside the profile's peak whose
+//      height lies within [20 %, 80 %] of the peak;
 //      phi_fit = atan(-b), with the standard error from the fit's covariance.
 //  (c) flags: the heap reached the base's edge (a particle within one diameter of the rim, or any spilled),
 //      the column did not collapse (H >= 90 % of the fill height).

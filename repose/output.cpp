@@ -32,6 +32,9 @@ nlohmann::json result_json(const ReposeResult& r) {
     j["fill_settled"] = r.fill_settled;
     j["final_settled"] = r.final_settled;
     j["threads"] = r.threads;
+    j["neighbour_rebuilds"] = r.neighbour_rebuilds;
+    j["neighbour_pairs"] = r.neighbour_pairs;
+    j["contacts"] = r.contacts;
     if (r.benchmark_wall_time > 0) {
         j["benchmark_wall_time_s"] = r.benchmark_wall_time;
         j["benchmark_particle_steps_per_s"] = r.benchmark_particle_steps_per_s;

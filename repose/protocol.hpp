@@ -107,6 +107,18 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
         const std::size_t n = engine.particles().count_alive();
         return n ? engine.kinetic_energy() / n : 0.0;
     };
+    auto finish = [&] {  // the run's counters, whichever way it ends
+        res.steps = engine.steps();
+        res.neighbour_rebuilds = engine.rebuilds();
+        res.neighbour_pairs = engine.pairs();
+        res.contacts = engine.contacts();
+        res.simulated_time = engine.time();
+        res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
+        res.particle_steps_per_s = res.wall_time > 0 ? engine.particle_steps() / res.wall_time : 0;
+#ifdef _OPENMP
+        res.threads = omp_get_max_threads();
+#endif
+    };
     // Runs until the mean kinetic energy falls below the threshold (after a minimum time); true if it did.
     auto settle = [&](const std::string& stage, double& stage_time) {
         const double t0 = engine.time();
@@ -190,12 +202,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
         for (long k = 0; k < cfg.numerics.benchmark_steps; ++k) engine.step();
         res.benchmark_wall_time = std::chrono::duration<double>(clock::now() - t0).count();
         res.benchmark_particle_steps_per_s = (engine.particle_steps() - work0) / res.benchmark_wall_time;
-        res.steps = engine.steps();
-        res.simulated_time = engine.time();
-        res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
-#ifdef _OPENMP
-        res.threads = omp_get_max_threads();
-#endif
+        finish();
         return res;
     }
 
@@ -248,13 +255,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     // counted independently of the survivors, so inserted = on base + spilled + carried is a check
     res.particles_spilled = engine.spilled() - spilled_while_filling;
     res.heap = measure_heap(res.position, res.radius, {g.base_diameter, d_mean, pr.fill_height}, res.particles_spilled);
-    res.steps = engine.steps();
-    res.simulated_time = engine.time();
-    res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
-    res.particle_steps_per_s = res.wall_time > 0 ? engine.particle_steps() / res.wall_time : 0;
-#ifdef _OPENMP
-    res.threads = omp_get_max_threads();
-#endif
+    finish();
     report("done", mean_energy());
     return res;
 }

@@ -28,6 +28,9 @@ struct ReposeResult {
     double fill_settle_time = 0, lift_time = 0, final_settle_time = 0;  ///< [s] simulated, per stage
     bool fill_settled = false, final_settled = false;  ///< kinetic-energy threshold reached in time
     int threads = 1;
+    long neighbour_rebuilds = 0;          ///< Verlet-list rebuilds over the run
+    std::size_t neighbour_pairs = 0;      ///< pairs in the list at the end
+    std::size_t contacts = 0;             ///< pairs exerting a force at the end
     // the benchmark case (numerics.benchmark_steps > 0): the settled fill, timed for a fixed number of steps
     double benchmark_wall_time = 0;       ///< [s]
     double benchmark_particle_steps_per_s = 0;

@@ -8,11 +8,16 @@
 namespace soildem {
 
 inline void rotate_onto_plane(Vec3& v, const Vec3& n) {
+    const double out = v.dot(n);
+    if (out == 0) return;
     const double before = v.squaredNorm();
-    if (before == 0) return;
-    v -= v.dot(n) * n;
-    const double after = v.squaredNorm();
-    if (after > 0) v *= std::sqrt(before / after);
+    v -= out * n;
+    const double after = before - out * out;
+    if (after <= 0) return;
+    // |v| restored: sqrt(before/after) = sqrt(1 + q), q = out^2/after; the frame turns by ~w dt per step, so
+    // q is tiny and 1 + q/2 - q^2/8 is exact to rounding for q < 1e-4 (no sqrt, no division in the common case)
+    const double q = out * out / after;
+    v *= q < 1e-4 ? 1 + q * (0.5 - 0.125 * q) : std::sqrt(1 + q);
 }
 
 }  // namespace soildem
