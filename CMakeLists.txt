@@ -42,6 +42,9 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/repose/CMakeLists.txt)
   add_subdirectory(repose)
 endif()
 
+# soils/: measured data, matching
+add_subdirectory(soils)
+
 # the command line: every cli/*.cpp is one command (or the entry point)
 file(GLOB SOILDEM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
 if(SOILDEM_CLI_SOURCES)

@@ -1,0 +1,43 @@
+// Measured angles of repose (Table 4 and any data set in the same CSV format) and the matching arithmetic
+// that compares simulated angles with them.
+//
+// Accuracy of a simulated angle against a measured cell (the metric the paper's "about 85 %" never defines):
+//   A = 1 - |phi_sim - phi_meas| / phi_meas            (phi_meas the cell's mean)
+// Also reported: whether phi_sim lies inside the measured range [min, max], and the difference in units of
+// the seeds' spread, z = (phi_sim - phi_meas) / s_seeds (s_seeds the sample standard deviation over seeds).
+// Fit criteria: "paper" A >= 0.85; "strict" phi_sim inside the measured range.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct MeasuredCell {
+    std::string soil, moisture_band;
+    double moisture_min_pct = 0, moisture_max_pct = 0;
+    double angle_min_deg = 0, angle_max_deg = 0, angle_mean_deg = 0;
+};
+
+/// Reads soils/data/table4_measured.csv (header names the columns; extra columns are ignored).
+/// Throws std::runtime_error naming the file, line and column on malformed input.
+std::vector<MeasuredCell> read_measured(const std::string& path);
+
+struct Match {
+    double accuracy = 0;        ///< A = 1 - |sim - mean| / mean
+    bool inside_range = false;  ///< min <= sim <= max
+    double z_seeds = 0;         ///< (sim - mean) / seeds' sample standard deviation (inf if it is 0 and sim != mean)
+    bool fits_paper = false;    ///< A >= 0.85
+    bool fits_strict = false;   ///< inside_range
+};
+
+/// Mean and sample standard deviation of a set of seeds' angles.
+struct SeedStatistics {
+    double mean = 0, stddev = 0;
+    std::size_t n = 0;
+};
+SeedStatistics seed_statistics(const std::vector<double>& angles_deg);
+
+Match match(const SeedStatistics& simulated, const MeasuredCell& cell, double paper_threshold = 0.85);
+
+}  // namespace soildem

@@ -1,0 +1,5 @@
+add_executable(test_matching test_matching.cpp)
+target_link_libraries(test_matching PRIVATE soildem_soils Boost::unit_test_framework)
+target_compile_definitions(test_matching PRIVATE BOOST_TEST_DYN_LINK SOILDEM_SOILS_DIR="${CMAKE_SOURCE_DIR}/soils")
+add_test(NAME soils_matching COMMAND test_matching --log_level=message --color_output=no)
+set_tests_properties(soils_matching PROPERTIES LABELS soils TIMEOUT 60)

@@ -1,0 +1,44 @@
+// Matching arithmetic against hand-computed values, and the Table 4 file as transcribed.
+#define BOOST_TEST_MODULE matching
+#include <boost/test/unit_test.hpp>
+
+#include "soils/src/measured.hpp"
+
+#include <cmath>
+
+using namespace soildem;
+
+BOOST_AUTO_TEST_CASE(accuracy_range_and_seed_spread_by_hand) {
+    // seeds 20, 22, 24 deg: mean 22, sample sd 2. Medium loam 11-13 %: 22-23.8, mean 22.9.
+    const SeedStatistics s = seed_statistics({20, 22, 24});
+    BOOST_TEST(s.mean == 22.0, boost::test_tools::tolerance(1e-15));
+    BOOST_TEST(s.stddev == 2.0, boost::test_tools::tolerance(1e-15));
+    const MeasuredCell cell{"medium loam", "11-13", 11, 13, 22.0, 23.8, 22.9};
+    const Match m = match(s, cell);
+    BOOST_TEST(m.accuracy == 1 - 0.9 / 22.9, boost::test_tools::tolerance(1e-15));  // 0.960699
+    BOOST_TEST(m.inside_range);
+    BOOST_TEST(m.z_seeds == -0.45, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(m.fits_paper);
+    BOOST_TEST(m.fits_strict);
+    // The paper's 2.1.2 (13.2 deg) against medium loam 11-13 %: A = 1 - 9.7/22.9 = 0.5764, no fit either way.
+    const Match p = match(seed_statistics({13.2}), cell);
+    BOOST_TEST(p.accuracy == 1 - 9.7 / 22.9, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(!p.fits_paper);
+    BOOST_TEST(!p.fits_strict);
+    BOOST_TEST(std::isinf(p.z_seeds));  // one seed: no spread
+    // A = 0.85 exactly is a fit under the paper's criterion: 22.9 * 1.15 = 26.335
+    BOOST_TEST(match(seed_statistics({26.335}), cell).accuracy == 0.85, boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(table4_as_transcribed) {
+    const auto cells = read_measured(SOILDEM_SOILS_DIR "/data/table4_measured.csv");
+    BOOST_TEST(cells.size() == 15u);  // 4 soils x 4 bands, heavy loam 11-13 % not measured
+    BOOST_TEST(cells.front().soil == "sandy loam");
+    BOOST_TEST(cells.front().angle_mean_deg == 15.1);
+    BOOST_TEST(cells.back().soil == "heavy loam");
+    BOOST_TEST(cells.back().angle_mean_deg == 58.8);
+    for (const auto& c : cells) {
+        BOOST_TEST(c.angle_min_deg <= c.angle_mean_deg);
+        BOOST_TEST(c.angle_mean_deg <= c.angle_max_deg);
+    }
+}
