@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     soildem::cli::add_force_curve_command(app);
 #ifdef SOILDEM_HAVE_REPOSE
     soildem::cli::add_repose_command(app);
+    soildem::cli::add_sweep_command(app);
 #endif
     return soildem::cli::run_guarded(app, argc, argv);
 }

@@ -3,3 +3,9 @@ target_link_libraries(test_matching PRIVATE soildem_soils Boost::unit_test_frame
 target_compile_definitions(test_matching PRIVATE BOOST_TEST_DYN_LINK SOILDEM_SOILS_DIR="${CMAKE_SOURCE_DIR}/soils")
 add_test(NAME soils_matching COMMAND test_matching --log_level=message --color_output=no)
 set_tests_properties(soils_matching PROPERTIES LABELS soils TIMEOUT 60)
+
+add_executable(test_sweep test_sweep.cpp)
+target_link_libraries(test_sweep PRIVATE soildem_soils Boost::unit_test_framework)
+target_compile_definitions(test_sweep PRIVATE BOOST_TEST_DYN_LINK)
+add_test(NAME soils_sweep COMMAND test_sweep --log_level=message --color_output=no)
+set_tests_properties(soils_sweep PROPERTIES LABELS soils TIMEOUT 300)

@@ -1,0 +1,170 @@
+#include "sweep.hpp"
+
+#include "repose/output.hpp"
+#include "repose/repose.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace soildem {
+
+namespace fs = std::filesystem;
+
+Shard parse_shard(const std::string& text) {
+    const auto slash = text.find('/');
+    Shard s;
+    try {
+        if (slash == std::string::npos) throw std::invalid_argument(text);
+        s.index = std::stoi(text.substr(0, slash));
+        s.count = std::stoi(text.substr(slash + 1));
+    } catch (const std::exception&) {
+        throw InvalidParameter("--shard '" + text + "' must be I/N with integers 0 <= I < N");
+    }
+    if (s.count < 1 || s.index < 0 || s.index >= s.count)
+        throw InvalidParameter("--shard '" + text + "' must be I/N with 0 <= I < N");
+    return s;
+}
+
+std::vector<SweepRun> plan_sweep(const std::vector<ModelChoice>& models, int seeds, Shard shard) {
+    require(seeds >= 1 && seeds <= 1000, "seeds", seeds, "[1, 1000]");
+    std::vector<SweepRun> all;
+    for (const ModelChoice& m : models)
+        for (int k = 1; k <= seeds; ++k) {
+            std::string id = paper_id(m);
+            std::string stem = (id.empty() ? "" : id + "_") + to_string(m) + "_seed" + std::to_string(k);
+            for (char& c : stem)
+                if (c == '+') c = '_';
+            all.push_back({m, static_cast<unsigned long>(k), stem});
+        }
+    std::vector<SweepRun> mine;
+    for (std::size_t k = 0; k < all.size(); ++k)
+        if (static_cast<int>(k % shard.count) == shard.index) mine.push_back(all[k]);
+    return mine;
+}
+
+namespace {
+
+ReposeConfig config_for(const ReposeConfig& base, const SweepRun& run) {
+    ReposeConfig c = base;
+    c.model = run.model;
+    c.seed = run.seed;
+    c.numerics.threads = 1;
+    c.numerics.progress = false;
+    return c;
+}
+
+nlohmann::json summary_of(const ReposeConfig& c, const ReposeResult& r, const SweepRun& run) {
+    nlohmann::json j;
+    j["stem"] = run.stem;
+    j["combination"] = to_string(c.model);
+    j["id"] = paper_id(c.model);
+    j["seed"] = c.seed;
+    j["results"] = result_json(r);
+    j["parameters"] = to_json(c);
+    return j;
+}
+
+/// The stored summary, if it exists and was made with the same parameters.
+bool finished(const fs::path& json_path, const ReposeConfig& c, nlohmann::json& out) {
+    std::ifstream in(json_path);
+    if (!in) return false;
+    try {
+        in >> out;
+    } catch (const std::exception&) {
+        return false;  // unreadable: run again (writes are atomic, so this is not a half-written result)
+    }
+    nlohmann::json want = to_json(c), have = out.value("parameters", nlohmann::json());
+    want["numerics"].erase("progress");
+    have["numerics"].erase("progress");
+    return want == have;
+}
+
+}  // namespace
+
+SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& plan, const std::string& out_dir,
+                       bool resume, int jobs, const std::function<void(const SweepProgress&)>& progress) {
+    require(jobs >= 1 && jobs <= 64, "jobs", jobs, "[1, 64]");
+    validate(base);
+    const fs::path runs = fs::path(out_dir) / "runs";
+    fs::create_directories(runs);
+    SweepOutcome outcome;
+    outcome.summaries.resize(plan.size());
+    std::vector<std::size_t> todo;
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+        nlohmann::json found;
+        if (resume && finished(runs / (plan[k].stem + ".json"), config_for(base, plan[k]), found)) {
+            outcome.summaries[k] = found;
+            ++outcome.skipped;
+        } else {
+            todo.push_back(k);
+        }
+    }
+    std::atomic<std::size_t> next{0};
+    std::mutex lock;
+    std::exception_ptr failure;
+    const auto started = std::chrono::steady_clock::now();
+    SweepProgress state;
+    state.total = plan.size();
+    state.skipped = outcome.skipped;
+    state.done = outcome.skipped;
+    auto worker = [&] {
+        for (;;) {
+            const std::size_t t = next++;
+            if (t >= todo.size()) return;
+            {
+                std::lock_guard<std::mutex> g(lock);
+                if (failure) return;
+            }
+            const SweepRun& run = plan[todo[t]];
+            try {
+                const ReposeConfig c = config_for(base, run);
+                const ReposeResult r = run_repose(c);
+                const nlohmann::json s = summary_of(c, r, run);
+                std::lock_guard<std::mutex> g(lock);  // Debian's HDF5 is not thread-safe: one writer at a time
+                write_repose_hdf5((runs / (run.stem + ".h5")).string(), c, r);
+                write_file_atomically((runs / (run.stem + ".json")).string(), s.dump(1));  // last: marks it done
+                outcome.summaries[todo[t]] = s;
+                ++outcome.ran;
+                ++state.done;
+                state.last = run.stem;
+                state.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+                const double per_run = state.elapsed_s / static_cast<double>(outcome.ran);
+                state.eta_s = per_run * static_cast<double>(todo.size() - outcome.ran);
+                if (progress) progress(state);
+            } catch (...) {
+                std::lock_guard<std::mutex> g(lock);
+                if (!failure) failure = std::current_exception();
+                return;
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(todo.size())); ++k) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+    return outcome;
+}
+
+std::vector<nlohmann::json> read_sweep(const std::string& out_dir) {
+    std::vector<nlohmann::json> all;
+    const fs::path runs = fs::path(out_dir) / "runs";
+    if (!fs::exists(runs)) return all;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(runs))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+        std::ifstream in(f);
+        nlohmann::json j;
+        in >> j;
+        all.push_back(j);
+    }
+    return all;
+}
+
+}  // namespace soildem

@@ -1,0 +1,49 @@
+// A sweep: the repose test for a set of combinations x seeds, one HDF5 result and one JSON summary per run,
+// written atomically into OUT/runs/. A run whose summary exists (with the same parameters) is not run again
+// (resume); --shard I/N takes every N-th run starting at I, so a job array can split the work and the
+// folders merge by copying (file names are unique per combination and seed).
+#pragma once
+
+#include "repose/config.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct SweepRun {
+    ModelChoice model;
+    unsigned long seed = 1;
+    std::string stem;  ///< file name without extension, e.g. "3.3.3_HSD-mindlin-JKR_seed2"
+};
+
+struct Shard {
+    int index = 0, count = 1;  ///< this job takes runs k with k % count == index
+};
+Shard parse_shard(const std::string& text);  ///< "I/N", 0 <= I < N
+
+/// All runs of the sweep, in a fixed order (combination, then seed), then this shard's part.
+std::vector<SweepRun> plan_sweep(const std::vector<ModelChoice>& models, int seeds, Shard shard = {});
+
+struct SweepProgress {
+    std::size_t done = 0, total = 0, skipped = 0;
+    double elapsed_s = 0, eta_s = 0;
+    std::string last;  ///< stem of the last finished run
+};
+
+struct SweepOutcome {
+    std::size_t ran = 0, skipped = 0;
+    std::vector<nlohmann::json> summaries;  ///< one per planned run (ran or found)
+};
+
+/// Runs (or, with resume, finds) every planned run; `jobs` runs at a time, one thread each.
+SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& plan, const std::string& out_dir,
+                       bool resume, int jobs, const std::function<void(const SweepProgress&)>& progress = {});
+
+/// Every run summary found in OUT/runs (for the report; merges shards).
+std::vector<nlohmann::json> read_sweep(const std::string& out_dir);
+
+}  // namespace soildem
