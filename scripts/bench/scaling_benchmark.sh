@@ -68,16 +68,21 @@ fi
     echo "$combo $rolling_args, the fixed benchmark case (packing at rest in the static cylinder) in the"
     echo "lifted-cylinder test scaled by f = (N/1000)^(1/3) in every length but the particle diameter (5 mm)."
     echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, shared (load average 1/5/15 min"
-    echo "before and after each run below). soildem $(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet -- repose contact_laws || echo ' + uncommitted changes')."
+    echo "before and after each run below). soildem binary $bin, built $(date -u -r "$bin" +%Y-%m-%dT%H:%MZ)"
+    echo "(HEAD now $(git -C "$root" rev-parse --short HEAD)); runs finished $(ls -l --time-style=+%H:%MZ "$raw"/N*.time | awk '{printf "%s ", $6}')."
     echo
-    echo "| target N | f | particles | dt [s] | timed steps | timed wall [s] | particle-steps/s | peak RSS [MB] | whole run [s] | fill settled | load before / after |"
-    echo "|---|---|---|---|---|---|---|---|---|---|---|"
+    echo "CPU share = process CPU time / wall time of the whole run (/usr/bin/time): below 100 % the shared machine"
+    echo "took the rest, and the wall-clock rate is low by about that factor."
+    echo
+    echo "| target N | f | particles | dt [s] | timed steps | timed wall [s] | particle-steps/s | peak RSS [MB] | whole run [s] | CPU share of the run | fill settled | load before / after |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
     for j in $(ls "$raw"/N*.json 2>/dev/null | grep -v config | sort -V); do
         b="${j%.json}"
         rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$b.time")
         wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$b.time")
-        jq -r --arg rss "$rss" --arg wall "$wall" \
-            '"| \(.target_particles) | \(.scale_factor*1000|round/1000) | \(.particles_inserted) | \(.dt_s*1e8|round/1e8) | \(.benchmark_steps) | \(.benchmark_wall_time_s*100|round/100) | \(.benchmark_particle_steps_per_s/1e4|round/100)e6 | \(($rss|tonumber)/1024|round) | \($wall) | \(.fill_settled) | \(.load_before) / \(.load_after) |"' "$j"
+        share=$(sed -n 's/.*Percent of CPU this job got: //p' "$b.time")
+        jq -r --arg rss "$rss" --arg wall "$wall" --arg share "$share" \
+            '"| \(.target_particles) | \(.scale_factor*1000|round/1000) | \(.particles_inserted) | \(.dt_s*1e8|round/1e8) | \(.benchmark_steps) | \(.benchmark_wall_time_s*100|round/100) | \(.benchmark_particle_steps_per_s/1e4|round/100)e6 | \(($rss|tonumber)/1024|round) | \($wall) | \($share) | \(.fill_settled) | \(.load_before) / \(.load_after) |"' "$j"
     done
 } > "$table"
 cat "$table"
