@@ -5,9 +5,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <iostream>
 
+#include <unistd.h>
+
 int main(int argc, char** argv) {
+    // OpenMP threads that spin while they wait (libgomp's default) take the cycles of the thread that works
+    // when the two vCPUs share a core: measured 0.86x with two threads spinning, 1.9x with passive waiting
+    // (scripts/bench/results/peer.md). libgomp reads the policy when it loads, so set it and start again.
+    if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+        setenv("OMP_WAIT_POLICY", "passive", 1);
+        execv("/proc/self/exe", argv);  // returns only on failure: then carry on with the default policy
+    }
     CLI::App app{"soildem: DEM contact-law testbed (all quantities SI)", "soildem"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "soildem 0.1.0");
