@@ -53,6 +53,7 @@ if(SOILDEM_CLI_SOURCES)
   target_link_libraries(soildem PRIVATE soildem_verification nlohmann_json::nlohmann_json CLI11::CLI11)
   if(TARGET soildem_repose)
     target_link_libraries(soildem PRIVATE soildem_repose soildem_soils)
+    target_compile_definitions(soildem PRIVATE SOILDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
 

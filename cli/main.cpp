@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
 #ifdef SOILDEM_HAVE_REPOSE
     soildem::cli::add_repose_command(app);
     soildem::cli::add_sweep_command(app);
+    soildem::cli::add_report_command(app);
 #endif
     return soildem::cli::run_guarded(app, argc, argv);
 }

@@ -1,0 +1,88 @@
+// `soildem report`: tables, accuracy and figures from a sweep's results;
+// `soildem reproduce`: both scenarios swept and reported into paper/ (the study's main job).
+#ifdef SOILDEM_HAVE_REPOSE
+
+#include "commands.hpp"
+#include "common.hpp"
+
+#include "soils/src/report.hpp"
+#include "soils/src/sweep.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#ifndef SOILDEM_SOURCE_DIR
+#define SOILDEM_SOURCE_DIR "."
+#endif
+
+namespace soildem::cli {
+
+namespace {
+
+const std::string kData = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/";
+
+struct ReportOptions {
+    std::string sweep = "sweep", out = "paper", measured = kData + "table4_measured.csv",
+                paper = kData + "table5_paper_angles.csv", scenario = "(not given)";
+};
+
+void report(const ReportOptions& o, const std::string& command, double wall) {
+    const auto runs = read_sweep(o.sweep);
+    if (runs.empty()) throw std::runtime_error("no run results in '" + o.sweep + "/runs' (run `soildem sweep` first)");
+    write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper), {o.scenario, command, wall});
+    std::fprintf(stderr, "report: %zu runs -> %s/REPORT.md\n", runs.size(), o.out.c_str());
+}
+
+struct ReproduceOptions {
+    std::string out = "paper";
+    int seeds = 5, jobs = 2;
+    bool resume = true;
+};
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+    auto o = std::make_shared<ReportOptions>();
+    CLI::App* cmd = app.add_subcommand("report", "Tables 5 and 6, accuracy and figures from a sweep's results");
+    cmd->add_option("--sweep", o->sweep, "the sweep's output folder")->capture_default_str();
+    cmd->add_option("--out", o->out, "report folder")->capture_default_str();
+    cmd->add_option("--measured", o->measured, "measured cells (Table 4 format)")->capture_default_str();
+    cmd->add_option("--paper", o->paper, "the paper's Table 5")->capture_default_str();
+    cmd->add_option("--scenario", o->scenario, "a name for the scenario, printed in the report");
+    cmd->callback([o] { report(*o, "soildem report --sweep " + o->sweep + " --out " + o->out, 0); });
+
+    auto r = std::make_shared<ReproduceOptions>();
+    CLI::App* rep = app.add_subcommand("reproduce", "Sweep both scenarios (soils/scenarios/) and write their reports into paper/");
+    rep->add_option("--out", r->out, "report folder (one subfolder per scenario)")->capture_default_str();
+    rep->add_option("--seeds", r->seeds, "seeds per combination")->capture_default_str();
+    rep->add_option("--jobs", r->jobs, "runs at a time")->capture_default_str();
+    rep->callback([r] {
+        for (const std::string scenario : {"table3_only", "table3_with_choices"}) {
+            const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
+            const std::string sweep_dir = r->out + "/" + scenario + "/sweep";
+            const auto t0 = std::chrono::steady_clock::now();
+            std::vector<ModelChoice> all;
+            for (const auto& row : paper_combinations()) all.push_back(row.choice);
+            const bool tty = isatty(fileno(stderr));
+            run_sweep(load_config(config), plan_sweep(all, r->seeds), sweep_dir, r->resume, r->jobs,
+                      [&](const SweepProgress& p) {
+                          std::fprintf(stderr, "%s[%s] %zu/%zu runs, %.0f s, ~%.0f s left%s", tty ? "\r" : "", scenario.c_str(),
+                                       p.done, p.total, p.elapsed_s, p.eta_s, tty && p.done < p.total ? "" : "\n");
+                      });
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            ReportOptions o;
+            o.sweep = sweep_dir;
+            o.out = r->out + "/" + scenario;
+            o.scenario = "soils/scenarios/" + scenario + ".json";
+            report(o, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
+        }
+    });
+}
+
+}  // namespace soildem::cli
+
+#endif

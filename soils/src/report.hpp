@@ -1,0 +1,43 @@
+// The study's report: from a sweep's run summaries and the measured cells, our Table 5 (angle per
+// combination, both methods, mean and spread over seeds, beside the paper's), the accuracy of every
+// combination in every cell, and our Table 6 (which combination fits which cell) beside the paper's.
+// Written as Markdown + CSV (+ a gnuplot figure) into a folder, every file atomically.
+#pragma once
+
+#include "measured.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct PaperAngle {
+    std::string id, combination;
+    double min_deg = 0, max_deg = 0;
+    std::string match;
+};
+std::vector<PaperAngle> read_paper_table5(const std::string& path);
+
+struct CombinationAngles {
+    std::string id, combination;
+    SeedStatistics height, fit;  ///< over seeds: the paper's arctan(2H/D) and the flank fit
+    int collapsed_not = 0;       ///< seeds whose column did not collapse
+    double wall_time_s = 0;      ///< summed over seeds
+};
+/// Groups run summaries by combination (in Table 2 order).
+std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs);
+
+struct ReportInputs {
+    std::string scenario;        ///< a name for the runs (e.g. the config file)
+    std::string command;         ///< what produced them
+    double sweep_wall_time_s = 0;
+};
+
+/// Writes REPORT.md, table5.csv, accuracy.csv, table6.csv and figures/angles.png into `dir`.
+void write_report(const std::string& dir, const std::vector<CombinationAngles>& ours,
+                  const std::vector<MeasuredCell>& cells, const std::vector<PaperAngle>& paper,
+                  const ReportInputs& info);
+
+}  // namespace soildem
