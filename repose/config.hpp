@@ -37,7 +37,8 @@ struct Numerics {
     double steps_per_contact = 50;      ///< automatic dt = shortest contact time / this
     double design_speed = 1.5;          ///< impact speed for the Hertz contact time [m/s] (~sqrt(2 g 0.12 m))
     double skin = 0.5e-3;               ///< Verlet-list skin [m]
-    int threads = 0;                    ///< OpenMP threads (0 = all)
+    int threads = 1;                    ///< OpenMP threads (0 = all); 1 by default: two hyperthreads of one
+                                        ///< core ran this case at 0.85x (README, Performance)
     double max_overlap_fraction = 0.25; ///< stop with a diagnosis if an overlap exceeds this fraction of R
     bool progress = true;               ///< progress line on stderr
     long benchmark_steps = 0;           ///< > 0: after the fill, time this many steps of the packing at rest

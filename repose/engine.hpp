@@ -94,12 +94,7 @@ public:
         p_.alive[i] = 0;
         --alive_;
         p_.v[i].setZero();
-        p_.w[i].setZero();
-        p_.f[i].setZero();
-        p_.torque[i].setZero();
-        cyl_hist_[i] = {};
-        base_hist_[i] = {};
-        need_rebuild_ = true;
+        restart(i);
     }
 
     /// Brings a removed (or not yet inserted) particle i into the run at x with velocity v.
@@ -108,12 +103,7 @@ public:
         p_.alive[i] = 1;
         p_.x[i] = x;
         p_.v[i] = v;
-        p_.w[i].setZero();
-        p_.f[i].setZero();
-        p_.torque[i].setZero();
-        cyl_hist_[i] = {};
-        base_hist_[i] = {};
-        need_rebuild_ = true;
+        restart(i);
     }
 
     /// Kinetic energy of the live particles [J].
@@ -189,6 +179,16 @@ public:
     }
 
 private:
+    /// Particle i starts afresh: no spin, no force, no wall contacts; its pairs are rebuilt.
+    void restart(std::size_t i) {
+        p_.w[i].setZero();
+        p_.f[i].setZero();
+        p_.torque[i].setZero();
+        cyl_hist_[i] = {};
+        base_hist_[i] = {};
+        need_rebuild_ = true;
+    }
+
     // ---- integration (velocity Verlet: half kick + drift, forces, half kick) -------------------------------
     /// Half kick of velocities and spins; with Drift, then the positions' full step.
     template <bool Drift>
