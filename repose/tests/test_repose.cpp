@@ -188,3 +188,22 @@ BOOST_AUTO_TEST_CASE(results_file_holds_parameters_and_figures) {
     BOOST_TEST(std::filesystem::exists(x.replace_extension(".xdmf")));
     BOOST_TEST(std::filesystem::file_size(path) > 8 * r.position.size() * 3);
 }
+
+BOOST_AUTO_TEST_CASE(contact_histories_survive_neighbour_list_rebuilds) {
+    // The Verlet skin only decides how often the list is rebuilt; the contacts, their order in the force sum
+    // and their histories must not depend on it. A lost or misplaced tangential spring at a rebuild would
+    // change the trajectory, so runs with a thin and a thick skin must agree bit for bit.
+    ReposeConfig thin = reduced("HSD-mindlin-linear", 3);
+    thin.model.rolling = RollingKind::C;
+    thin.particle_particle.rolling_friction = 0.2;
+    thin.numerics.skin = 0.1e-3;
+    ReposeConfig thick = thin;
+    thick.numerics.skin = 1.5e-3;
+    const ReposeResult a = run_repose(thin), b = run_repose(thick);
+    BOOST_TEST_MESSAGE("rebuilds: thin skin " << a.neighbour_rebuilds << ", thick skin " << b.neighbour_rebuilds);
+    BOOST_TEST(a.neighbour_rebuilds > 2 * b.neighbour_rebuilds);  // the two runs really rebuild differently
+    BOOST_TEST(a.position.size() == b.position.size());
+    bool same = a.position.size() == b.position.size();
+    for (std::size_t i = 0; same && i < a.position.size(); ++i) same = a.position[i] == b.position[i];
+    BOOST_TEST(same);
+}
