@@ -1,5 +1,7 @@
 #include "two_body.hpp"
 
+#include "contact_laws/contact_time.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -194,14 +196,7 @@ double estimated_contact_time(const TwoBodySetup& s) {
     const Pair pair = pair_of(s);
     const Frame f = frame_of(s, s.first, s.second);
     const double v = std::max({std::abs(f.v_rel.dot(f.n)), f.v_rel.norm(), 0.05});
-    const double m = pair.geometry.mass_eff;
-    if (s.model.normal == NormalKind::HSD) {
-        const double e = pair.material.young_eff, r = pair.geometry.radius_eff;
-        return 2.868266 * std::pow(m * m / (r * e * e * v), 0.2);
-    }
-    double k = linear_stiffness(pair.material, pair.geometry, s.spec);
-    if (s.model.normal == NormalKind::HLS) k /= s.spec.restitution * s.spec.restitution;  // the stiffer branch
-    return M_PI * std::sqrt(m / k);
+    return contact_time_estimate(s.model.normal, pair.material, pair.geometry, s.spec, v);
 }
 
 TwoBodyResult run_two_body(const TwoBodySetup& setup) {
