@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <memory>
 
@@ -30,10 +31,22 @@ struct ReportOptions {
                 paper = kData + "table5_paper_angles.csv", scenario = "(not given)";
 };
 
+/// The sweep's provenance (OUT/sweep.json: the command that ran it and its wall time), when it was recorded.
+void record_sweep(const std::string& dir, const std::string& command, double wall) {
+    write_file_atomic(dir + "/sweep.json", json{{"command", command}, {"wall_time_s", wall}}.dump(1) + "\n");
+}
+
 void report(const ReportOptions& o, const std::string& command, double wall) {
     const auto runs = read_sweep(o.sweep);
     if (runs.empty()) throw std::runtime_error("no run results in '" + o.sweep + "/runs' (run `soildem sweep` first)");
-    write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper), {o.scenario, command, wall});
+    std::string made_by = command;
+    if (std::ifstream in(o.sweep + "/sweep.json"); in) {
+        json j;
+        in >> j;
+        made_by = j.value("command", command);
+        wall = j.value("wall_time_s", wall);
+    }
+    write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper), {o.scenario, made_by, wall});
     std::fprintf(stderr, "report: %zu runs -> %s/REPORT.md\n", runs.size(), o.out.c_str());
 }
 
@@ -74,6 +87,7 @@ void add_report_command(CLI::App& app) {
                                        p.done, p.total, p.elapsed_s, p.eta_s, tty && p.done < p.total ? "" : "\n");
                       });
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            record_sweep(sweep_dir, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
             ReportOptions o;
             o.sweep = sweep_dir;
             o.out = r->out + "/" + scenario;

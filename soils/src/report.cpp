@@ -3,6 +3,7 @@
 #include "contact_laws/registry.hpp"
 #include "repose/output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -161,7 +162,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
            << p.match << " | " << as << " |\n";
     }
     md << "\n✗: the paper calls it a match, but its own simulated angle is more than 15 % from the measured mean.\n\n"
-       << "![angles](figures/angles.png)\n";
+       << "![angles](figures/angles.png)\n\n![accuracy](figures/accuracy.png)\n";
 
     write_file_atomically((fs::path(dir) / "REPORT.md").string(), md.str());
     write_file_atomically((fs::path(dir) / "table5.csv").string(), t5.str());
@@ -209,6 +210,40 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
         fs::rename(fig / "angles.png.tmp", fig / "angles.png");
     fs::remove(fig / "angles.dat.tmp");
     fs::remove(fig / "angles.gp.tmp");
+
+    // heat map of the accuracy: combinations down, measured cells across, A clipped to [0, 1]
+    {
+        std::ofstream d(fig / "accuracy.dat.tmp");
+        for (std::size_t r = 0; r < ours.size(); ++r) {
+            for (std::size_t k = 0; k < cells.size(); ++k)
+                d << r << " " << k << " " << std::clamp(match(ours[r].height, cells[k]).accuracy, 0.0, 1.0) << "\n";
+            d << "\n";
+        }
+    }
+    std::ostringstream hm;
+    hm << "set terminal pngcairo size 1100,620 font 'sans,9'\nset output '" << (fig / "accuracy.png.tmp").string() << "'\n"
+       << "set title 'accuracy A = 1 - |phi_sim - phi_meas| / phi_meas (bold: A >= 0.85)' noenhanced\nset cbrange [0:1]\n"
+       << "set palette defined (0 '#b2182b', 0.7 '#f7f7f7', 0.85 '#92c5de', 1 '#2166ac')\nset xtics rotate by -40 ()\nset ytics ()\n"
+       << "set xrange [-0.5:" << cells.size() - 0.5 << "]\nset yrange [" << ours.size() - 0.5 << ":-0.5]\n";
+    for (std::size_t k = 0; k < cells.size(); ++k)
+        hm << "set xtics add ('" << cells[k].soil << " " << cells[k].moisture_band << "' " << k << ")\n";
+    for (std::size_t r = 0; r < ours.size(); ++r) hm << "set ytics add ('" << ours[r].id << "' " << r << ")\n";
+    for (std::size_t r = 0; r < ours.size(); ++r)
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+            const double a = match(ours[r].height, cells[k]).accuracy;
+            hm << "set label '" << fixed(a, 2) << "' at " << k << "," << r << " center font '," << (a >= 0.85 ? "9:Bold" : "8")
+               << "' front\n";
+        }
+    hm << "plot '" << (fig / "accuracy.dat.tmp").string() << "' using 2:1:3 with image notitle\n";
+    {
+        std::ofstream s2(fig / "accuracy.gp.tmp");
+        s2 << hm.str();
+    }
+    if (std::system(("gnuplot '" + (fig / "accuracy.gp.tmp").string() + "' 2>/dev/null").c_str()) == 0 &&
+        fs::exists(fig / "accuracy.png.tmp"))
+        fs::rename(fig / "accuracy.png.tmp", fig / "accuracy.png");
+    fs::remove(fig / "accuracy.dat.tmp");
+    fs::remove(fig / "accuracy.gp.tmp");
 }
 
 }  // namespace soildem
