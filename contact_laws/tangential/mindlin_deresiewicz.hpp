@@ -91,18 +91,20 @@ struct MindlinDeresiewicz {
         }
         const double limit = 1.5 * cap / kt0;
         rotate_onto_plane(h.delta, k.n);
-        rotate_onto_plane(h.turn, k.n);
-        rotate_onto_plane(h.turn_fraction, k.n);
+        if (h.branch) {  // the turning point only matters on a branch
+            rotate_onto_plane(h.turn, k.n);
+            rotate_onto_plane(h.turn_fraction, k.n);
+        }
         if (h.limit > limit) {  // unloading: the stored force follows the load
             h.delta *= limit / h.limit;
             h.turn *= limit / h.limit;
         }
         h.limit = limit;
         const Vec3 step = k.v_t * k.dt;
-        const Elastic before = elastic(h, limit);
-        if (before.travel.dot(step) < 0) {  // reversal: a new branch starts here (Masing)
+        const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
+        if (travel.dot(step) < 0) {  // reversal: a new branch starts here (Masing)
+            h.turn_fraction = elastic(h, limit).fraction;
             h.turn = h.delta;
-            h.turn_fraction = before.fraction;
             h.branch = true;
         }
         h.delta += step;
