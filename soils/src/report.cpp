@@ -72,6 +72,19 @@ std::string fixed(double x, int digits = 1) {
     return b;
 }
 std::string cell_name(const MeasuredCell& c) { return c.soil + " " + c.moisture_band + " %"; }
+
+/// Runs a gnuplot script that draws STEM.png.tmp from STEM.dat.tmp; renames the picture into place and removes
+/// the scratch files (no half-drawn PNG is ever left under the final name).
+void plot(const fs::path& stem, const std::string& script) {
+    const std::string gp = stem.string() + ".gp.tmp", png = stem.string() + ".png";
+    {
+        std::ofstream s(gp);
+        s << script;
+    }
+    if (std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) == 0 && fs::exists(png + ".tmp")) fs::rename(png + ".tmp", png);
+    fs::remove(stem.string() + ".dat.tmp");
+    fs::remove(gp);
+}
 }  // namespace
 
 void write_report(const std::string& dir, const std::vector<CombinationAngles>& ours,
@@ -201,15 +214,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
     const std::string dat = (fig / "angles.dat.tmp").string();
     gp << "plot '" << dat << "' using 1:3:4:xtic(2) with yerrorbars pt 7 lc rgb '#1f4e9a' title 'soildem (mean ± sd)', '" << dat
        << "' using 1:5 with points pt 4 ps 1.3 lc rgb '#c0392b' title 'paper (Table 5)'\n";
-    {
-        std::ofstream s(fig / "angles.gp.tmp");
-        s << gp.str();
-    }
-    if (std::system(("gnuplot '" + (fig / "angles.gp.tmp").string() + "' 2>/dev/null").c_str()) == 0 &&
-        fs::exists(fig / "angles.png.tmp"))
-        fs::rename(fig / "angles.png.tmp", fig / "angles.png");
-    fs::remove(fig / "angles.dat.tmp");
-    fs::remove(fig / "angles.gp.tmp");
+    plot(fig / "angles", gp.str());
 
     // heat map of the accuracy: combinations down, measured cells across, A clipped to [0, 1]
     {
@@ -235,15 +240,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
                << "' front\n";
         }
     hm << "plot '" << (fig / "accuracy.dat.tmp").string() << "' using 2:1:3 with image notitle\n";
-    {
-        std::ofstream s2(fig / "accuracy.gp.tmp");
-        s2 << hm.str();
-    }
-    if (std::system(("gnuplot '" + (fig / "accuracy.gp.tmp").string() + "' 2>/dev/null").c_str()) == 0 &&
-        fs::exists(fig / "accuracy.png.tmp"))
-        fs::rename(fig / "accuracy.png.tmp", fig / "accuracy.png");
-    fs::remove(fig / "accuracy.dat.tmp");
-    fs::remove(fig / "accuracy.gp.tmp");
+    plot(fig / "accuracy", hm.str());
 }
 
 }  // namespace soildem
