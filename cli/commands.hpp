@@ -15,6 +15,7 @@ void add_collide_command(CLI::App&);      ///< `soildem collide`: one two-body c
 void add_force_curve_command(CLI::App&);  ///< `soildem force-curve`: F(s) / F_t(delta) along a prescribed path
 void add_repose_command(CLI::App&);       ///< `soildem repose` (cli/repose_command.cpp; needs SOILDEM_HAVE_REPOSE)
 void add_sweep_command(CLI::App&);
+void add_calibrate_command(CLI::App&);    ///< `soildem calibrate` (cli/calibrate_command.cpp)
 void add_report_command(CLI::App&);       ///< `soildem report` and `soildem reproduce` (cli/report_command.cpp)        ///< `soildem sweep` (cli/sweep_command.cpp; needs SOILDEM_HAVE_REPOSE)
 
 }  // namespace soildem::cli

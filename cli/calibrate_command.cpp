@@ -1,0 +1,46 @@
+// `soildem calibrate`: the calibration map (soils/src/calibrate.hpp) for a scenario.
+#ifdef SOILDEM_HAVE_REPOSE
+
+#include "commands.hpp"
+#include "common.hpp"
+
+#include "soils/src/calibrate.hpp"
+
+#include <chrono>
+#include <memory>
+
+#ifndef SOILDEM_SOURCE_DIR
+#define SOILDEM_SOURCE_DIR "."
+#endif
+
+namespace soildem::cli {
+
+void add_calibrate_command(CLI::App& app) {
+    struct Options {
+        std::string config, out = "calibration", measured = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table4_measured.csv";
+        int jobs = 2;
+        unsigned long seed = 1;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("calibrate", "Calibration map: the cohesion value each combination needs for each measured cell");
+    cmd->add_option("--config", o->config, "JSON scenario (e.g. soils/scenarios/table3_with_choices.json)");
+    cmd->add_option("--out", o->out, "output folder (calibration.md, calibration.csv)")->capture_default_str();
+    cmd->add_option("--measured", o->measured, "measured cells (Table 4 format)")->capture_default_str();
+    cmd->add_option("--jobs", o->jobs, "runs at a time")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "seed of every run")->capture_default_str();
+    cmd->callback([o] {
+        ReposeConfig base;
+        if (!o->config.empty()) base = load_config(o->config);
+        require(o->jobs >= 1 && o->jobs <= 64, "jobs", o->jobs, "[1, 64]");
+        std::vector<ModelChoice> all;
+        for (const auto& row : paper_combinations()) all.push_back(row.choice);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto curves = calibration_curves(base, all, o->seed, o->jobs);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        write_calibration(o->out, curves, read_measured(o->measured), o->config.empty() ? "(defaults)" : o->config, wall);
+    });
+}
+
+}  // namespace soildem::cli
+
+#endif

@@ -1,0 +1,40 @@
+// Beyond the paper: a calibration map. For each combination, the angle as a function of its cohesion
+// parameter (force fraction, stiffness fraction or work of adhesion) on a grid of physical values, made
+// monotone (cumulative maximum: more cohesion cannot lower the angle beyond noise), and for each measured cell
+// the parameter value that reaches the cell's mean, found by a bracketed root search (GSL Brent) on the
+// interpolated curve, or "unreachable" with the range the combination can reach.
+#pragma once
+
+#include "measured.hpp"
+#include "repose/config.hpp"
+
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct CalibrationCurve {
+    std::string id, combination, parameter;  ///< parameter: the config field that is varied
+    std::vector<double> values, angles;      ///< grid and the height-method angle there [deg]
+};
+
+struct CalibrationEntry {
+    bool reachable = false;
+    double value = 0;  ///< the parameter value matching the cell's mean (when reachable)
+};
+
+/// The cohesion parameter of a combination and its grid (physical range).
+std::pair<std::string, std::vector<double>> calibration_grid(CohesionKind);
+
+/// Runs the grid for every combination (one seed, `jobs` at a time).
+std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
+                                                 unsigned long seed, int jobs);
+
+/// The value whose (monotone, interpolated) angle equals target_deg.
+CalibrationEntry calibrate(const CalibrationCurve&, double target_deg);
+
+/// calibration.md and calibration.csv into `dir`.
+void write_calibration(const std::string& dir, const std::vector<CalibrationCurve>&, const std::vector<MeasuredCell>&,
+                       const std::string& scenario, double wall_time_s);
+
+}  // namespace soildem
