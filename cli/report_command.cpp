@@ -32,21 +32,26 @@ struct ReportOptions {
 };
 
 /// The sweep's provenance (OUT/sweep.json: the command that ran it and its wall time), when it was recorded.
-void record_sweep(const std::string& dir, const std::string& command, double wall) {
-    write_file_atomic(dir + "/sweep.json", json{{"command", command}, {"wall_time_s", wall}}.dump(1) + "\n");
+void record_sweep(const std::string& dir, const std::string& command, double wall, std::size_t ran, std::size_t kept) {
+    write_file_atomic(dir + "/sweep.json",
+                      json{{"command", command}, {"wall_time_s", wall}, {"runs_made", ran}, {"runs_kept_from_before", kept}}.dump(1) + "\n");
 }
 
 void report(const ReportOptions& o, const std::string& command, double wall) {
     const auto runs = read_sweep(o.sweep);
     if (runs.empty()) throw std::runtime_error("no run results in '" + o.sweep + "/runs' (run `soildem sweep` first)");
-    std::string made_by = command;
+    std::string made_by = command, provenance;
     if (std::ifstream in(o.sweep + "/sweep.json"); in) {
         json j;
         in >> j;
         made_by = j.value("command", command);
         wall = j.value("wall_time_s", wall);
+        if (j.value("runs_kept_from_before", 0) > 0)
+            provenance = std::to_string(j.value("runs_made", 0)) + " runs made by that call, " +
+                         std::to_string(j.value("runs_kept_from_before", 0)) + " kept from an earlier call with the same parameters";
     }
-    write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper), {o.scenario, made_by, wall});
+    write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper),
+                 {o.scenario, made_by, wall, provenance});
     std::fprintf(stderr, "report: %zu runs -> %s/REPORT.md\n", runs.size(), o.out.c_str());
 }
 
@@ -81,13 +86,14 @@ void add_report_command(CLI::App& app) {
             std::vector<ModelChoice> all;
             for (const auto& row : paper_combinations()) all.push_back(row.choice);
             const bool tty = isatty(fileno(stderr));
-            run_sweep(load_config(config), plan_sweep(all, r->seeds), sweep_dir, r->resume, r->jobs,
+            const SweepOutcome done = run_sweep(load_config(config), plan_sweep(all, r->seeds), sweep_dir, r->resume, r->jobs,
                       [&](const SweepProgress& p) {
                           std::fprintf(stderr, "%s[%s] %zu/%zu runs, %.0f s, ~%.0f s left%s", tty ? "\r" : "", scenario.c_str(),
                                        p.done, p.total, p.elapsed_s, p.eta_s, tty && p.done < p.total ? "" : "\n");
                       });
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            record_sweep(sweep_dir, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
+            record_sweep(sweep_dir, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs),
+                         wall, done.ran, done.skipped);
             ReportOptions o;
             o.sweep = sweep_dir;
             o.out = r->out + "/" + scenario;

@@ -97,7 +97,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
     std::ostringstream md, t5, acc, t6;
     md << "# soildem study: the 17 combinations against the measured soils\n\n"
        << "Scenario: `" << info.scenario << "`. Produced by `" << info.command << "` (soildem 0.1.0); sweep wall time "
-       << fixed(info.sweep_wall_time_s, 0) << " s.\n\n"
+       << fixed(info.sweep_wall_time_s, 0) << " s" << (info.provenance.empty() ? "" : " (" + info.provenance + ")") << ".\n\n"
        << "Accuracy of a combination in a measured cell: **A = 1 − |φ_sim − φ_meas| / φ_meas**, with φ_sim the mean over seeds "
        << "of the height-method angle arctan(2H/D) (the paper's) and φ_meas the cell's mean (Table 4). A combination *fits* a cell "
        << "under the **paper criterion** when A ≥ 0.85 (the paper's \"about 85 %\") and under the **strict criterion** when φ_sim lies "

@@ -33,6 +33,7 @@ struct ReportInputs {
     std::string scenario;        ///< a name for the runs (e.g. the config file)
     std::string command;         ///< what produced them
     double sweep_wall_time_s = 0;
+    std::string provenance;      ///< e.g. "102 runs made, 68 kept from an earlier call" (empty: all made here)
 };
 
 /// Writes REPORT.md, table5.csv, accuracy.csv, table6.csv and figures/angles.png into `dir`.
