@@ -37,7 +37,7 @@ void run(CollideOptions& o) {
     setup.dt = c.dt;
     setup.record_every = o.series.empty() ? 0 : o.series_every;
     const TwoBodyResult r = run_two_body(setup);
-    if (!o.series.empty()) write_file_atomic(o.series, series_csv(r));
+    if (!o.series.empty()) write_file_atomically(o.series, series_csv(r));
 
     if (o.json) {
         print_json({{"contact_time_s", r.contact_time},

@@ -56,22 +56,6 @@ void commit_tmp_file(const std::string& path) {
     }
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot write " + path + ": cannot open " + tmp);
-        out << content;
-        out.flush();
-        if (!out) {
-            out.close();
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw std::runtime_error("cannot write " + path + ": write to " + tmp + " failed");
-        }
-    }
-    commit_tmp_file(path);
-}
 
 std::string format_number(double x) {
     if (std::isnan(x)) return "nan";

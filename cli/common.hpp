@@ -5,6 +5,7 @@
 #pragma once
 
 #include "contact_laws/registry.hpp"
+#include "repose/output.hpp"
 #include "verification/two_body.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,9 +28,7 @@ int run_guarded(CLI::App& app, int argc, char** argv);
 /// Prints `j` to stdout (pretty, one trailing newline) and nothing else.
 void print_json(const json& j);
 
-/// Writes `content` to `path` atomically: to `path.tmp` first, then renamed over `path`.
-/// Throws std::runtime_error naming the file when it cannot be written.
-void write_file_atomic(const std::string& path, const std::string& content);
+/// Atomic text writes: soildem::write_file_atomically (repose/output.hpp), one implementation for the project.
 
 /// Renames `path.tmp` over `path` (for files another program wrote to `path.tmp`).
 void commit_tmp_file(const std::string& path);

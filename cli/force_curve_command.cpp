@@ -173,7 +173,7 @@ void write_png(const Curve& c, const ContactSetup& setup, const ForceCurveOption
         else data << r.delta * 1e6 << ' ' << -r.tangential * 1e3 << '\n';
     }
     const fs::path data_file = dir / "curve.dat", script_file = dir / "curve.gp";
-    write_file_atomic(data_file.string(), data.str());
+    write_file_atomically(data_file.string(), data.str());
 
     std::ostringstream title;
     title << c.model << (setup.second ? ", sphere-sphere" : ", sphere-wall") << ": E = " << format_number(setup.first.material.young)
@@ -212,7 +212,7 @@ void write_png(const Curve& c, const ContactSetup& setup, const ForceCurveOption
            << " with lines lw " << std::max(1.5, 4.5 - 1.0 * i)  // later legs thinner: retraced paths stay visible
            << " lc rgb '" << colors[i % 5] << "' title " << gnuplot_quote(legs[i]);
     gp << "\nunset output\n";
-    write_file_atomic(script_file.string(), gp.str());
+    write_file_atomically(script_file.string(), gp.str());
 
     const std::string command = "gnuplot " + gnuplot_quote(script_file.string()) + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
@@ -245,7 +245,7 @@ void run(ForceCurveOptions& o) {
 
     const Curve curve = dispatch(c.model, [&]<class Model>() { return drive<Model>(c, o); });
     const std::string csv = curve_csv(curve);
-    if (!o.out.empty()) write_file_atomic(o.out, csv);
+    if (!o.out.empty()) write_file_atomically(o.out, csv);
     if (!o.png.empty()) write_png(curve, c, o);
     if (o.out.empty() && o.png.empty()) {
         std::cout << csv;

@@ -33,7 +33,7 @@ struct ReportOptions {
 
 /// The sweep's provenance (OUT/sweep.json: the command that ran it and its wall time), when it was recorded.
 void record_sweep(const std::string& dir, const std::string& command, double wall, std::size_t ran, std::size_t kept) {
-    write_file_atomic(dir + "/sweep.json",
+    write_file_atomically(dir + "/sweep.json",
                       json{{"command", command}, {"wall_time_s", wall}, {"runs_made", ran}, {"runs_kept_from_before", kept}}.dump(1) + "\n");
 }
 

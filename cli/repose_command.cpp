@@ -74,7 +74,7 @@ void run(const ReposeOptions& o) {
         for (std::size_t i = 0; i < r.fill_position.size(); ++i)
             text += format_number(r.fill_position[i].x()) + " " + format_number(r.fill_position[i].y()) + " " +
                     format_number(r.fill_position[i].z()) + " " + format_number(r.fill_radius[i]) + "\n";
-        write_file_atomic(o.dump_fill, text);
+        write_file_atomically(o.dump_fill, text);
     }
     if (cfg.numerics.benchmark_steps > 0) {  // the benchmark case has no heap to store
         json j = result_json(r);

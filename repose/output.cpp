@@ -44,13 +44,23 @@ nlohmann::json result_json(const ReposeResult& r) {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
     const std::string tmp = path + ".tmp";
+    std::error_code ec;
     {
-        std::ofstream out(tmp, std::ios::binary);
-        if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error("cannot write " + path + ": cannot open " + tmp);
         out << content;
-        if (!out) throw std::runtime_error("write to '" + tmp + "' failed");
+        out.flush();
+        if (!out) {
+            out.close();
+            std::filesystem::remove(tmp, ec);
+            throw std::runtime_error("cannot write " + path + ": write to " + tmp + " failed");
+        }
     }
-    std::filesystem::rename(tmp, path);
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw std::runtime_error("cannot write " + path + ": rename from " + tmp + " failed");
+    }
 }
 
 namespace {
