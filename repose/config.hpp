@@ -25,7 +25,8 @@ struct Protocol {
     double fill_overfill = 1.35;        ///< particles generated per estimated need (the excess is trimmed)
     double settle_energy = 1e-8;        ///< settled when the mean kinetic energy per particle is below [J]
     double settle_min_time = 0.05;      ///< [s] before the energy test applies
-    double settle_max_time = 1.5;       ///< [s] a settle stage gives up (and says so) after this long
+    double settle_max_time = 0.5;       ///< [s] a settle stage gives up (and says so) after this long; 0.5 s is
+                                        ///< 5-10x what a settling heap needs, and HSD-coulomb-JKR never settles
     double lift_speed = 0.1;            ///< [m/s], constant, no acceleration (paper)
     double lift_clearance = 5e-3;       ///< lift until the cylinder's bottom is this far above the heap [m]
     double lift_max_height = 0.12;      ///< the lift stops here at the latest (cylinder bottom) [m]; particles
@@ -34,7 +35,8 @@ struct Protocol {
 
 struct Numerics {
     double dt = 0;                      ///< [s]; 0 = automatic
-    double steps_per_contact = 50;      ///< automatic dt = shortest contact time / this
+    double steps_per_contact = 25;      ///< automatic dt = shortest contact time / this (25: the heap angle
+                                        ///< moved by -2.5..+1.1 deg against 50, inside the seeds' spread; README)
     double design_speed = 1.5;          ///< impact speed for the Hertz contact time [m/s] (~sqrt(2 g 0.12 m))
     double skin = 0.5e-3;               ///< Verlet-list skin [m]
     int threads = 1;                    ///< OpenMP threads (0 = all); 1 by default: two hyperthreads of one
