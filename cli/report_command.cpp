@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 
+#include "soils/src/calibrate.hpp"
 #include "soils/src/report.hpp"
 #include "soils/src/sweep.hpp"
 
@@ -28,7 +29,8 @@ const std::string kData = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/";
 
 struct ReportOptions {
     std::string sweep = "sweep", out = "paper", measured = kData + "table4_measured.csv",
-                paper = kData + "table5_paper_angles.csv", scenario = "(not given)";
+                paper = kData + "table5_paper_angles.csv", paper6 = kData + "table6_paper_recommendation.csv",
+                scenario = "(not given)";
 };
 
 /// The sweep's provenance (OUT/sweep.json: the command that ran it and its wall time), when it was recorded.
@@ -51,14 +53,14 @@ void report(const ReportOptions& o, const std::string& command, double wall) {
                          std::to_string(j.value("runs_kept_from_before", 0)) + " kept from an earlier call with the same parameters";
     }
     write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper),
-                 {o.scenario, made_by, wall, provenance});
+                 {o.scenario, made_by, wall, provenance, o.sweep + "/runs", read_paper_table6(o.paper6)});
     std::fprintf(stderr, "report: %zu runs -> %s/REPORT.md\n", runs.size(), o.out.c_str());
 }
 
 struct ReproduceOptions {
     std::string out = "paper";
     int seeds = 5, jobs = 2;
-    bool resume = true;
+    bool resume = true, calibration = true;
 };
 
 }  // namespace
@@ -70,6 +72,7 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--out", o->out, "report folder")->capture_default_str();
     cmd->add_option("--measured", o->measured, "measured cells (Table 4 format)")->capture_default_str();
     cmd->add_option("--paper", o->paper, "the paper's Table 5")->capture_default_str();
+    cmd->add_option("--paper-table6", o->paper6, "the paper's Table 6")->capture_default_str();
     cmd->add_option("--scenario", o->scenario, "a name for the scenario, printed in the report");
     cmd->callback([o] { report(*o, "soildem report --sweep " + o->sweep + " --out " + o->out, 0); });
 
@@ -78,7 +81,11 @@ void add_report_command(CLI::App& app) {
     rep->add_option("--out", r->out, "report folder (one subfolder per scenario)")->capture_default_str();
     rep->add_option("--seeds", r->seeds, "seeds per combination")->capture_default_str();
     rep->add_option("--jobs", r->jobs, "runs at a time")->capture_default_str();
+    rep->add_flag("!--no-calibration", r->calibration, "skip the calibration map of scenario B");
     rep->callback([r] {
+        require(r->seeds >= 1 && r->seeds <= 1000, "seeds", r->seeds, "[1, 1000]");
+        require(r->jobs >= 1 && r->jobs <= 64, "jobs", r->jobs, "[1, 64]");
+        const auto start = std::chrono::steady_clock::now();
         for (const std::string scenario : {"table3_only", "table3_with_choices"}) {
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
             const std::string sweep_dir = r->out + "/" + scenario + "/sweep";
@@ -100,6 +107,20 @@ void add_report_command(CLI::App& app) {
             o.scenario = "soils/scenarios/" + scenario + ".json";
             report(o, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
         }
+        if (r->calibration) {  // beyond the paper: the cohesion value each combination needs, scenario B
+            const std::string scenario = "table3_with_choices";
+            const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
+            std::vector<ModelChoice> all;
+            for (const auto& row : paper_combinations()) all.push_back(row.choice);
+            std::fprintf(stderr, "[calibration] %zu combinations x 5 cohesion values ...\n", all.size());
+            const auto t0 = std::chrono::steady_clock::now();
+            const auto curves = calibration_curves(load_config(config), all, 1, r->jobs);
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            write_calibration(r->out + "/" + scenario, curves, read_measured(kData + "table4_measured.csv"),
+                              "soils/scenarios/" + scenario + ".json", wall);
+        }
+        std::fprintf(stderr, "reproduce: done in %.0f s\n",
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     });
 }
 

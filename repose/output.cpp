@@ -163,6 +163,28 @@ void write_repose_hdf5(const std::string& path, const ReposeConfig& cfg, const R
     write_file_atomically(x.string(), xdmf(out.filename().string(), r.position.size()));
 }
 
+ParticleSnapshot read_particles_hdf5(const std::string& path) {
+    H5 file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+    check(file.id, "open '" + path + "'");
+    auto read = [&](const char* name, std::size_t cols) {
+        H5 set{H5Dopen2(file.id, name, H5P_DEFAULT), H5Dclose};
+        check(set.id, std::string("open ") + name + " in '" + path + "'");
+        H5 space{H5Dget_space(set.id), H5Sclose};
+        hsize_t dims[2] = {0, 1};
+        H5Sget_simple_extent_dims(space.id, dims, nullptr);
+        std::vector<double> v(dims[0] * cols);
+        if (!v.empty() && H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+            throw std::runtime_error(std::string("HDF5: cannot read ") + name + " in '" + path + "'");
+        return v;
+    };
+    const std::vector<double> x = read("/particles/position", 3);
+    ParticleSnapshot snap;
+    snap.radius = read("/particles/radius", 1);
+    for (std::size_t i = 0; i + 2 < x.size(); i += 3) snap.position.emplace_back(x[i], x[i + 1], x[i + 2]);
+    if (snap.position.size() != snap.radius.size()) throw std::runtime_error("'" + path + "': positions and radii differ in number");
+    return snap;
+}
+
 bool write_heap_png(const std::string& path, const ReposeConfig& cfg, const ReposeResult& r, const std::string& title) {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
     const std::string stem = path + ".tmp";

@@ -38,6 +38,30 @@ std::vector<PaperAngle> read_paper_table5(const std::string& path) {
     return rows;
 }
 
+std::vector<PaperRecommendation> read_paper_table6(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot open '" + path + "'");
+    std::string line;
+    std::getline(in, line);  // header: soil,moisture_band,combination
+    std::vector<PaperRecommendation> rows;
+    for (int n = 2; std::getline(in, line); ++n) {
+        if (line.empty()) continue;
+        std::stringstream s(line);
+        PaperRecommendation r;
+        std::string band;
+        std::getline(s, r.soil, ',');
+        std::getline(s, band, ',');
+        std::getline(s, r.combination);
+        const auto dash = band.find('-');
+        if (dash == std::string::npos || r.combination.empty())
+            throw std::runtime_error("'" + path + "' line " + std::to_string(n) + ": expected soil,min-max,combination");
+        r.moisture_min_pct = std::stod(band.substr(0, dash));
+        r.moisture_max_pct = std::stod(band.substr(dash + 1));
+        rows.push_back(r);
+    }
+    return rows;
+}
+
 std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) {
     std::map<std::string, std::vector<const nlohmann::json*>> by;
     for (const auto& r : runs) by[r.value("combination", std::string("?"))].push_back(&r);
@@ -49,7 +73,12 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
             c.id = row.id;
             c.combination = name;
             std::vector<double> h, f;
+            unsigned long first_seed = ~0ul;
             for (const nlohmann::json* r : list) {
+                if (r->value("seed", 0ul) < first_seed) {
+                    first_seed = r->value("seed", 0ul);
+                    c.first_stem = r->value("stem", std::string());
+                }
                 const auto& res = (*r)["results"];
                 h.push_back(res["angle_height_deg"].get<double>());
                 if (res["angle_fit_deg"].is_number()) f.push_back(res["angle_fit_deg"].get<double>());
@@ -85,12 +114,46 @@ void plot(const fs::path& stem, const std::string& script) {
     fs::remove(stem.string() + ".dat.tmp");
     fs::remove(gp);
 }
+/// A grid of side views (x-z projection) of one run per combination, drawn from the runs' HDF5 files.
+/// Returns false when the files are not there (a report made from committed summaries only).
+bool heap_grid(const fs::path& fig, const std::vector<CombinationAngles>& ours, const std::string& runs_dir) {
+    if (runs_dir.empty()) return false;
+    std::vector<std::pair<const CombinationAngles*, ParticleSnapshot>> shown;
+    for (const auto& c : ours) {
+        const fs::path h5 = fs::path(runs_dir) / (c.first_stem + ".h5");
+        if (c.first_stem.empty() || !fs::exists(h5)) return false;
+        shown.emplace_back(&c, read_particles_hdf5(h5.string()));
+    }
+    if (shown.empty()) return false;
+    const int cols = 6, rows = static_cast<int>((shown.size() + cols - 1) / cols);
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 1500," << 220 * rows + 40 << " font 'sans,8'\nset output '" << (fig / "heaps.png.tmp").string()
+       << "'\nset multiplot layout " << rows << "," << cols << " title 'heaps after the lift: lowest seed per combination (x-z side view, mm)'\n"
+       << "set size ratio -1\nset xrange [-70:70]\nset yrange [-2:70]\nunset key\nset xtics 35 font ',7'\nset ytics 20 font ',7'\n"
+       << "set object 1 rect from -65,-1 to 65,0 fc rgb '#777777' fs solid noborder\n";
+    std::ofstream d(fig / "heaps.dat.tmp");
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+        const auto& [c, snap] = shown[k];
+        for (std::size_t i = 0; i < snap.position.size(); ++i)
+            d << snap.position[i].x() * 1e3 << ' ' << snap.position[i].z() * 1e3 << ' ' << snap.radius[i] * 1e3 << '\n';
+        d << "\n\n";
+        gp << "set title \"" << c->id << " " << c->combination.substr(0, c->combination.find('+')) << "\\nmean over seeds "
+           << fixed(c->height.mean) << " deg\" noenhanced\n"
+           << "plot '" << (fig / "heaps.dat.tmp").string() << "' index " << k
+           << " using 1:2:3 with circles fc rgb '#a0522d' fs transparent solid 0.55 noborder\n";
+    }
+    d.close();
+    gp << "unset multiplot\n";
+    plot(fig / "heaps", gp.str());
+    return fs::exists(fig / "heaps.png");
+}
 }  // namespace
 
 void write_report(const std::string& dir, const std::vector<CombinationAngles>& ours,
                   const std::vector<MeasuredCell>& cells, const std::vector<PaperAngle>& paper,
                   const ReportInputs& info) {
     fs::create_directories(fs::path(dir) / "figures");
+    const fs::path fig_dir = fs::path(dir) / "figures";
     std::map<std::string, PaperAngle> paper_by_id;
     for (const auto& p : paper) paper_by_id[p.id] = p;
 
@@ -144,18 +207,80 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
     }
     md << "\n`*` fits under the paper criterion (A ≥ 0.85), `**` also inside the measured range.\n\n";
 
-    md << "## Our Table 6: which combinations fit which cell\n\n| soil, moisture | paper criterion (A ≥ 0.85) | strict (inside the range) |\n|---|---|---|\n";
-    t6 << "soil,moisture_band,fits_paper,fits_strict\n";
+    // Our Table 6 beside the paper's, and every disagreement explained by the numbers.
+    std::map<std::string, std::string> id_of;
+    for (const auto& row : paper_combinations()) id_of[row.name] = row.id;
+    std::map<std::string, const CombinationAngles*> ours_by_id;
+    for (const auto& c : ours) ours_by_id[c.id] = &c;
+    auto join = [](const std::vector<std::string>& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : " ") + x;
+        return s.empty() ? std::string("none") : s;
+    };
+    md << "## Our Table 6 beside the paper's\n\n| soil, moisture | paper (Table 6) | ours, paper criterion (A ≥ 0.85) | ours, strict (inside the range) | "
+          "paper's picks that we confirm |\n|---|---|---|---|---|\n";
+    t6 << "soil,moisture_band,paper,fits_paper,fits_strict\n";
+    std::ostringstream missed, extra;  // paper picks we do not confirm; our fits the paper does not list
+    int n_missed = 0, n_extra = 0;
+    auto paper_phi = [&](const std::string& id) {
+        const auto p = paper_by_id.find(id);
+        return p != paper_by_id.end() ? 0.5 * (p->second.min_deg + p->second.max_deg) : NAN;
+    };
     for (const auto& cell : cells) {
-        auto join = [](const std::vector<std::string>& v) {
-            std::string s;
-            for (const auto& x : v) s += (s.empty() ? "" : " ") + x;
-            return s.empty() ? std::string("none") : s;
-        };
         const std::string n = cell_name(cell);
-        md << "| " << n << " | " << join(fits_paper[n]) << " | " << join(fits_strict[n]) << " |\n";
-        t6 << cell.soil << "," << cell.moisture_band << "," << join(fits_paper[n]) << "," << join(fits_strict[n]) << "\n";
+        std::vector<std::string> paper_ids;
+        for (const auto& r : info.paper_table6)
+            if (r.covers(cell) && id_of.count(r.combination)) paper_ids.push_back(id_of[r.combination]);
+        std::vector<std::string> confirmed;
+        for (const auto& id : paper_ids)
+            if (std::find(fits_paper[n].begin(), fits_paper[n].end(), id) != fits_paper[n].end()) confirmed.push_back(id);
+        md << "| " << n << " | " << join(paper_ids) << " | " << join(fits_paper[n]) << " | " << join(fits_strict[n]) << " | "
+           << (paper_ids.empty() ? "–" : std::to_string(confirmed.size()) + " of " + std::to_string(paper_ids.size())) << " |\n";
+        t6 << cell.soil << "," << cell.moisture_band << "," << join(paper_ids) << "," << join(fits_paper[n]) << ","
+           << join(fits_strict[n]) << "\n";
+        for (const auto& id : paper_ids) {
+            if (std::find(confirmed.begin(), confirmed.end(), id) != confirmed.end() || !ours_by_id.count(id)) continue;
+            const CombinationAngles& c = *ours_by_id[id];
+            const Match m = match(c.height, cell);
+            const double phi_p = paper_phi(id), a_p = 1 - std::abs(phi_p - cell.angle_mean_deg) / cell.angle_mean_deg;
+            const double gap = c.height.mean - cell.angle_mean_deg;
+            std::string reason;
+            if (a_p < 0.85) reason = "the paper's own angle fails its criterion too";
+            else if (cell.angle_mean_deg > 42.7) reason = "measured above 42.7°, the most a standing column gives with D = 130 mm";
+            else reason = "our angle is " + fixed(std::abs(c.height.mean - phi_p)) + "° " + (c.height.mean < phi_p ? "below" : "above") +
+                          " the paper's (the paper's unreported settings differ from ours)";
+            missed << "| " << n << " | " << id << " | " << fixed(c.height.mean) << " ± " << fixed(c.height.stddev) << " | "
+                   << fixed(cell.angle_mean_deg) << " (" << fixed(cell.angle_min_deg) << "–" << fixed(cell.angle_max_deg) << ") | "
+                   << (gap > 0 ? "+" : "") << fixed(gap) << " | " << (!std::isfinite(m.z_seeds) ? "–" : std::abs(m.z_seeds) > 99 ? (m.z_seeds > 0 ? "> 99" : "< −99") : fixed(m.z_seeds)) << " | "
+                   << fixed(m.accuracy, 2) << " | " << fixed(phi_p) << " → " << fixed(a_p, 2) << " | " << reason << " |\n";
+            ++n_missed;
+        }
+        std::string more;
+        int k = 0;
+        for (const auto& id : fits_paper[n]) {
+            if (std::find(paper_ids.begin(), paper_ids.end(), id) != paper_ids.end() || !ours_by_id.count(id)) continue;
+            const double phi_p = paper_phi(id), a_p = 1 - std::abs(phi_p - cell.angle_mean_deg) / cell.angle_mean_deg;
+            more += (more.empty() ? "" : ", ") + id + " " + fixed(ours_by_id[id]->height.mean) + "° (A " +
+                    fixed(match(ours_by_id[id]->height, cell).accuracy, 2) + "; paper's " + fixed(phi_p) + "° → " + fixed(a_p, 2) + ")";
+            ++k;
+        }
+        if (k) {
+            extra << "| " << n << " | " << fixed(cell.angle_mean_deg) << " | " << k << " | " << more << " |\n";
+            n_extra += k;
+        }
     }
+    md << "\n### Each disagreement, by the numbers\n\n"
+       << "**Paper picks we do not confirm (" << n_missed << ").** Δ = our angle − measured mean; z = Δ in seed standard "
+          "deviations; the paper's own angle and the A it implies show whether the paper's pick survives its own criterion.\n\n";
+    if (n_missed)
+        md << "| cell | id | our φ [°] | measured [°] | Δ [°] | z | our A | paper φ → A | why |\n|---|---|---|---|---|---|---|---|---|\n"
+           << missed.str();
+    else
+        md << "None.\n";
+    md << "\n**Fits we find that the paper does not list (" << n_extra << ").** Our angle and A, then the paper's angle and the A it "
+          "implies: where the paper's A is below 0.85 its different angle, not a different criterion, explains the omission.\n\n";
+    if (n_extra) md << "| cell | measured [°] | count | combination: our φ (A; paper's φ → A) |\n|---|---|---|---|\n" << extra.str();
+    else md << "None.\n";
     md << "\n## The paper's matches, checked against its own numbers\n\n| id | paper φ | paper's match | A of that match (paper's φ vs the cell mean) |\n|---|---|---|---|\n";
     for (const auto& p : paper) {
         if (p.match.find("loam") == std::string::npos) continue;
@@ -175,7 +300,10 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
            << p.match << " | " << as << " |\n";
     }
     md << "\n✗: the paper calls it a match, but its own simulated angle is more than 15 % from the measured mean.\n\n"
-       << "![angles](figures/angles.png)\n\n![accuracy](figures/accuracy.png)\n";
+       << "![angles](figures/angles.png)\n\n![accuracy](figures/accuracy.png)\n\n"
+       << "## The heaps (lowest seed of each combination, seen from the side)\n\n"
+       << (heap_grid(fig_dir, ours, info.runs_dir) ? "![heaps](figures/heaps.png)\n"
+                                                   : "(not drawn: the runs' HDF5 files are not present; run the sweep)\n");
 
     write_file_atomically((fs::path(dir) / "REPORT.md").string(), md.str());
     write_file_atomically((fs::path(dir) / "table5.csv").string(), t5.str());

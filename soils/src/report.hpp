@@ -20,11 +20,23 @@ struct PaperAngle {
 };
 std::vector<PaperAngle> read_paper_table5(const std::string& path);
 
+/// One row of the paper's Table 6: a combination recommended for a soil over a moisture span [%].
+struct PaperRecommendation {
+    std::string soil, combination;
+    double moisture_min_pct = 0, moisture_max_pct = 0;
+    /// The measured cells the row names: same soil, band inside the span.
+    bool covers(const MeasuredCell& c) const {
+        return c.soil == soil && c.moisture_min_pct >= moisture_min_pct - 1e-9 && c.moisture_max_pct <= moisture_max_pct + 1e-9;
+    }
+};
+std::vector<PaperRecommendation> read_paper_table6(const std::string& path);
+
 struct CombinationAngles {
     std::string id, combination;
     SeedStatistics height, fit;  ///< over seeds: the paper's arctan(2H/D) and the flank fit
     int collapsed_not = 0;       ///< seeds whose column did not collapse
     double wall_time_s = 0;      ///< summed over seeds
+    std::string first_stem;      ///< the run file stem of the lowest seed (its picture goes into the heap grid)
 };
 /// Groups run summaries by combination (in Table 2 order).
 std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs);
@@ -34,9 +46,12 @@ struct ReportInputs {
     std::string command;         ///< what produced them
     double sweep_wall_time_s = 0;
     std::string provenance;      ///< e.g. "102 runs made, 68 kept from an earlier call" (empty: all made here)
+    std::string runs_dir;        ///< the sweep's runs/ folder: the heap grid is drawn from its HDF5 files
+                                 ///< (skipped, and said so, when they are absent)
+    std::vector<PaperRecommendation> paper_table6;
 };
 
-/// Writes REPORT.md, table5.csv, accuracy.csv, table6.csv and figures/angles.png into `dir`.
+/// Writes REPORT.md, table5.csv, accuracy.csv, table6.csv and figures/{angles,accuracy,heaps}.png into `dir`.
 void write_report(const std::string& dir, const std::vector<CombinationAngles>& ours,
                   const std::vector<MeasuredCell>& cells, const std::vector<PaperAngle>& paper,
                   const ReportInputs& info);
