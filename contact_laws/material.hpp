@@ -45,6 +45,11 @@ struct InteractionSpec {
     double work_of_adhesion = 0.0;     ///< w [J/m^2] of JKR (w = 2 gamma for a surface energy gamma per surface)
     double rolling_friction = 0.0;     ///< mu_r, rolling resistance coefficient (dimensionless, R_r = R*)
     double rolling_damping_ratio = 1.0; ///< eta_r of type C rolling (fraction of critical damping)
+    // Added cohesion (cohesion/added_cohesion.hpp), on top of the combination's own cohesion; 0 = off.
+    double bridge_surface_tension = 0.0; ///< gamma [N/m] of a pendular liquid bridge (water 0.072); 0 = no bridge
+    double bridge_contact_angle = 0.0;   ///< theta [rad] of the liquid on the solid, in [0, pi/2)
+    double bridge_volume = 0.0;          ///< V [m^3] of liquid in one bridge; 0 = no bridge
+    double added_work_of_adhesion = 0.0; ///< w [J/m^2] of an added JKR adhesion (HSD only, not on top of JKR)
 };
 
 /// Elastic constants of a pair, mixed once.
@@ -143,6 +148,21 @@ inline void validate(const InteractionSpec& s, const std::string& who) {
     require(s.work_of_adhesion >= 0, who + ".work_of_adhesion", s.work_of_adhesion, "[0, inf) J/m^2");
     require(s.rolling_friction >= 0, who + ".rolling_friction", s.rolling_friction, "[0, inf)");
     require(s.rolling_damping_ratio >= 0, who + ".rolling_damping_ratio", s.rolling_damping_ratio, "[0, inf)");
+    require(s.bridge_surface_tension >= 0 && std::isfinite(s.bridge_surface_tension), who + ".bridge_surface_tension",
+            s.bridge_surface_tension, "[0, inf) N/m (0 = no bridge)");
+    require(s.bridge_contact_angle >= 0 && s.bridge_contact_angle < M_PI / 2, who + ".bridge_contact_angle",
+            s.bridge_contact_angle, "[0, pi/2) rad");
+    require(s.bridge_volume >= 0 && std::isfinite(s.bridge_volume), who + ".bridge_volume", s.bridge_volume,
+            "[0, inf) m^3 (0 = no bridge)");
+    require(s.added_work_of_adhesion >= 0 && std::isfinite(s.added_work_of_adhesion), who + ".added_work_of_adhesion",
+            s.added_work_of_adhesion, "[0, inf) J/m^2 (0 = off)");
+}
+
+/// The liquid of one bridge must be less than the smaller particle's volume (radius r_min [m]).
+inline void validate_bridge_volume(const InteractionSpec& s, double r_min, const std::string& who) {
+    const double v_min = 4.0 / 3.0 * M_PI * r_min * r_min * r_min;
+    require(s.bridge_volume < v_min, who + ".bridge_volume", s.bridge_volume,
+            "[0, " + format_value(v_min) + ") m^3 (below the smaller particle's volume)");
 }
 
 }  // namespace soildem

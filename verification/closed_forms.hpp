@@ -205,6 +205,35 @@ inline double constant_cohesion_work(double force, double distance) { return for
 /// Work to separate from s = 0 against F_a = k (s + delta_a): k delta_a^2 / 2 [J].
 inline double linear_cohesion_work(double stiffness, double distance) { return 0.5 * stiffness * distance * distance; }
 
+// ---- pendular liquid bridge (Willett et al. 2000, Langmuir 16:9396; Lian, Thornton & Adams 1993) ----------
+// R = 2 R1 R2/(R1 + R2) (2 R1 against a wall), gamma surface tension [N/m], theta contact angle [rad],
+// V bridge volume [m^3], D gap [m].
+/// Willett's radius of an unequal pair: 2 R1 R2/(R1 + R2) [m] (R2 = INFINITY: a wall, 2 R1).
+inline double bridge_radius(double r1, double r2) { return std::isinf(r2) ? 2 * r1 : 2 * r1 * r2 / (r1 + r2); }
+/// Force at contact (gap 0): F0 = 2 pi R gamma cos(theta) [N].
+inline double bridge_contact_force(double r, double gamma, double theta) { return 2 * pi * r * gamma * std::cos(theta); }
+/// Willett's closed form: F = F0 / (1 + 2.1 S+ + 10 S+^2), S+ = (D/2) sqrt(R/V) [N] (attractive).
+inline double willett_force(double r, double gamma, double theta, double volume, double gap) {
+    const double x = 0.5 * gap * std::sqrt(r / volume);
+    return bridge_contact_force(r, gamma, theta) / (1 + 2.1 * x + 10 * x * x);
+}
+/// Lian et al.'s rupture distance s_c = (1 + theta/2) V^(1/3) [m].
+inline double bridge_rupture_distance(double theta, double volume) { return (1 + 0.5 * theta) * std::cbrt(volume); }
+/// Work to rupture from contact W = int_0^{s_c} F dD [J]: with x = S+, dD = 2 sqrt(V/R) dx and
+/// int dx/(10 x^2 + 2.1 x + 1) = (2/sqrt(35.59)) atan((20 x + 2.1)/sqrt(35.59))  (35.59 = 4*10*1 - 2.1^2):
+/// W = F0 2 sqrt(V/R) (2/sqrt(35.59)) [atan((20 x_c + 2.1)/sqrt(35.59)) - atan(2.1/sqrt(35.59))],
+/// x_c = (s_c/2) sqrt(R/V).
+inline double liquid_bridge_work(double r, double gamma, double theta, double volume) {
+    const double q = std::sqrt(35.59);
+    const double xc = 0.5 * bridge_rupture_distance(theta, volume) * std::sqrt(r / volume);
+    const double integral = 2 / q * (std::atan((20 * xc + 2.1) / q) - std::atan(2.1 / q));
+    return bridge_contact_force(r, gamma, theta) * 2 * std::sqrt(volume / r) * integral;
+}
+/// An elastic impact that forms a bridge rebounds at sqrt(v^2 - 2 W/m*) above the capture speed sqrt(2 W/m*)
+/// [m/s] (the bridge acts only on the way out: it forms on touching); below it the bodies stay bound.
+inline double bridge_capture_speed(double work, double m_eff) { return std::sqrt(2 * work / m_eff); }
+inline double bridge_rebound_speed(double v, double work, double m_eff) { return std::sqrt(v * v - 2 * work / m_eff); }
+
 // ---- oblique impact of a solid sphere (I = 2/5 m R^2) on a flat wall, gross sliding -----------------------
 /// Gross sliding through the whole contact when v_t/v_n >= (7/2) mu (1 + eps).
 inline double gross_sliding_ratio(double mu, double eps) { return 3.5 * mu * (1 + eps); }
