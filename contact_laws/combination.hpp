@@ -6,8 +6,13 @@
 //   4. rolling   limited by mu_r N R_r with the same N
 // Each law keeps its own history; the combination's history is just the four side by side.
 // A tangential or rolling history lives only while the bodies touch (overlap, or a JKR neck).
+// Added cohesion (cohesion/added_cohesion.hpp: a liquid bridge, an extra JKR), the same plain type in every
+// combination, goes on top of step 2: F = F_n + F_a + F_added, and the cap's 2 F_adh becomes
+// 2 (F_adh + F_adh,added); an added JKR neck counts as touching, a bridge across a gap only keeps the pair
+// active. Off by default, then it costs one branch and changes no result.
 #pragma once
 
+#include "cohesion/added_cohesion.hpp"
 #include "cohesion/constant_cohesion.hpp"
 #include "cohesion/jkr.hpp"
 #include "cohesion/linear_cohesion.hpp"
@@ -24,6 +29,7 @@
 #include "tangential/no_friction.hpp"
 
 #include <string>
+#include <type_traits>
 
 namespace soildem {
 
@@ -39,12 +45,14 @@ struct Combination {
         typename Tangential::Params tangential;
         typename Cohesion::Params cohesion;
         typename Rolling::Params rolling;
+        AddedCohesion::Params added;
     };
     struct History {
         typename Normal::History normal;
         typename Tangential::History tangential;
         typename Cohesion::History cohesion;
         typename Rolling::History rolling;
+        AddedCohesion::History added;
     };
 
     static std::string name() {
@@ -53,25 +61,35 @@ struct Combination {
     }
 
     static Params make(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& s) {
-        return {Normal::make(m, g, s), Tangential::make(m, g, s), Cohesion::make(m, g, s), Rolling::make(m, g, s)};
+        return {Normal::make(m, g, s), Tangential::make(m, g, s), Cohesion::make(m, g, s), Rolling::make(m, g, s),
+                AddedCohesion::make(m, g, s, std::is_same_v<Normal, HertzSpringDashpot>,
+                                    std::is_same_v<Cohesion, JohnsonKendallRoberts>)};
     }
 
-    /// How far beyond touching (a gap, in m) this model still exerts a force: the cohesion's reach.
-    static double range(const Params& p) { return Cohesion::range(p.cohesion); }
+    /// How far beyond touching (a gap, in m) this model still exerts a force: the cohesions' reach.
+    static double range(const Params& p) { return std::max(Cohesion::range(p.cohesion), AddedCohesion::range(p.added)); }
 
     static ContactForce force(const Params& p, History& h, const Kinematics& k) {
+        // The added cohesion first (it reads only s and its own history). Off, it costs this one branch, and its
+        // zeros change no sum: F_n + F_a is never -0.0, so adding +0.0 leaves every bit as it was.
+        AddedCohesion::Sum fb;
+        bool fb_contact = false;
+        if (p.added.on) [[unlikely]] {
+            fb = AddedCohesion::force_at(p.added, h.added, k.s);
+            fb_contact = h.added.jkr.neck;
+        }
         const NormalForce fn = Normal::force(p.normal, h.normal, k);
         const CohesionForce fa = Cohesion::force(p.cohesion, h.cohesion, k);
         ContactForce out;
-        out.normal = fn.force + fa.force;
-        out.touching = fn.contact || fa.contact;
-        out.active = out.touching || fa.force != 0;
+        out.normal = fn.force + fa.force + fb.force;
+        out.touching = fn.contact || fa.contact || fb_contact;
+        out.active = out.touching || fa.force != 0 || fb.force != 0;
         if (!out.touching) {
             h.tangential = {};
             h.rolling = {};
             return out;
         }
-        const NormalLoad load{std::max(0.0, out.normal + 2 * fa.pull_off), fn.stiffness};
+        const NormalLoad load{std::max(0.0, out.normal + 2 * (fa.pull_off + fb.pull_off)), fn.stiffness};
         out.tangential = Tangential::force(p.tangential, h.tangential, k, load);
         out.rolling_moment = Rolling::moment(p.rolling, h.rolling, k, load);
         return out;

@@ -115,8 +115,7 @@ const std::vector<CompatibilityRule>& compatibility_rules() {
         {"Mindlin-Deresiewicz tangential requires the Hertzian normal model (HSD): its slip limit and stiffness "
          "follow the Hertz contact radius (seed Table 2)",
          [](const ModelChoice& c) { return c.tangential == TangentialKind::Mindlin && c.normal != NormalKind::HSD; }},
-        {"JKR cohesion requires the Hertzian normal model (HSD): JKR replaces the Hertz elastic force "
-         "(seed Table 2)",
+        {kJkrRequiresHertzRule,
          [](const ModelChoice& c) { return c.cohesion == CohesionKind::JKR && c.normal != NormalKind::HSD; }},
     };
     return rules;

@@ -24,6 +24,10 @@
 
 namespace soildem {
 
+/// The compatibility rule of JKR, quoted by the registry and by the added JKR of added_cohesion.hpp.
+inline constexpr const char* kJkrRequiresHertzRule =
+    "JKR cohesion requires the Hertzian normal model (HSD): JKR replaces the Hertz elastic force (seed Table 2)";
+
 struct JohnsonKendallRoberts {
     static constexpr const char* name = "JKR";
     struct Params {

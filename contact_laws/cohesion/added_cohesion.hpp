@@ -1,0 +1,100 @@
+// Added cohesion: candidate physical effects laid on top of any combination's own cohesion slot, without a
+// template dimension (the repose engine instantiates every combination; a fifth slot would multiply the
+// compile time). A plain value type, the same in every Combination.
+//
+//   F_added = F_bridge + F_jkr,   pull_off_added = F_bridge + F_c   (each as its law returns it)
+//   bridge: a pendular liquid bridge (liquid_bridge.hpp; Willett et al. 2000, Lian et al. 1993), on when
+//           bridge_surface_tension > 0 and bridge_volume > 0;
+//   jkr:    "clay cohesion", an extra JKR adhesion (jkr.hpp; Johnson, Kendall & Roberts 1971) with its own
+//           work of adhesion w = added_work_of_adhesion [J/m^2] (0 = off). Like the JKR slot it returns what
+//           JKR adds on top of the Hertz force, so it needs a Hertzian normal law (the rule of jkr.hpp), and it
+//           is refused when the combination's cohesion is already JKR (raise work_of_adhesion instead: two
+//           JKR terms on one contact are not JKR with the summed w).
+// Combination adds F_added to the normal force and pull_off_added to the Coulomb cap's 2 F_adh term; a JKR
+// neck of the added JKR counts as touching, a bridge across a gap does not (but keeps the pair active).
+// Range: max(s_c, -s_f) of the parts that are on; 0 when nothing is added.
+// Cost when nothing is added (the default): Combination tests `on` once per contact; the results are those
+// of the combination alone, bit for bit.
+// History: the bridge's and the added JKR's, side by side.
+#pragma once
+
+#include "jkr.hpp"
+#include "liquid_bridge.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace soildem {
+
+struct AddedCohesion {
+    struct Params {
+        bool on = false;       ///< anything is added
+        bool jkr_on = false;   ///< the added JKR is on
+        double range = 0;      ///< reach beyond touching of the added parts [m]
+        LiquidBridge::Params bridge;
+        JohnsonKendallRoberts::Params jkr;
+    };
+    struct History {
+        LiquidBridge::History bridge;
+        JohnsonKendallRoberts::History jkr;
+    };
+
+    /// Throws InvalidParameter naming `who`.added_work_of_adhesion and the rule when an added JKR is not allowed:
+    /// `hertz_normal`: the combination's normal law is Hertzian (HSD); `jkr_cohesion`: its cohesion is JKR.
+    static void check(const InteractionSpec& spec, bool hertz_normal, bool jkr_cohesion, const std::string& who = "") {
+        const double w = spec.added_work_of_adhesion;
+        if (!(w > 0)) return;
+        const std::string field = (who.empty() ? "" : who + ".") + "added_work_of_adhesion = " + format_value(w);
+        if (!hertz_normal) throw InvalidParameter(field + " refused with a non-Hertzian normal law: " + kJkrRequiresHertzRule);
+        if (jkr_cohesion)
+            throw InvalidParameter(field + " refused: the combination's cohesion is already JKR; raise work_of_adhesion "
+                                           "instead");
+    }
+
+    static Params make(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& spec, bool hertz_normal,
+                       bool jkr_cohesion) {
+        check(spec, hertz_normal, jkr_cohesion);
+        Params p;
+        p.bridge = LiquidBridge::make(m, g, spec);
+        const double w = spec.added_work_of_adhesion;
+        if (w > 0) {
+            InteractionSpec added = spec;
+            added.work_of_adhesion = w;
+            p.jkr = JohnsonKendallRoberts::make(m, g, added);
+            p.jkr_on = true;
+        }
+        p.on = p.bridge.on || p.jkr_on;
+        p.range = std::max(LiquidBridge::range(p.bridge), p.jkr_on ? JohnsonKendallRoberts::range(p.jkr) : 0.0);
+        return p;
+    }
+    static double range(const Params& p) { return p.range; }
+
+    /// What Combination adds: the force and the pull-off, returned in registers.
+    struct Sum {
+        double force = 0, pull_off = 0;
+    };
+    /// force() out of line and from the overlap alone (all that both parts read), for Combination; whether the
+    /// added JKR's neck holds (touching) is h.jkr.neck afterwards. Inlined into the engine's flattened contact
+    /// loop, or returning a CohesionForce, or taking the caller's Kinematics by reference, the added code
+    /// slowed the common case where nothing is added: callgrind counted +5 to +10 % instructions in
+    /// LSD-coulomb-constant's pair_contact, +4 % like this (+2 % for HSD-mindlin-JKR).
+    [[gnu::noinline]] static Sum force_at(const Params& p, History& h, double s) {
+        Kinematics k;
+        k.s = s;
+        const CohesionForce c = force(p, h, k);
+        return {c.force, c.pull_off};
+    }
+
+    static CohesionForce force(const Params& p, History& h, const Kinematics& k) {
+        CohesionForce out = LiquidBridge::force(p.bridge, h.bridge, k);
+        if (p.jkr_on) {
+            const CohesionForce j = JohnsonKendallRoberts::force(p.jkr, h.jkr, k);
+            out.force += j.force;
+            out.pull_off += j.pull_off;
+            out.contact = out.contact || j.contact;
+        }
+        return out;
+    }
+};
+
+}  // namespace soildem
