@@ -125,6 +125,14 @@ void ContactOptions::add_to(CLI::App* app, Kinematics kinematics) {
     add(app, "hls-floor", hls_floor_, "HLS unloading floor lambda in [0, 1) (0: Walton-Braun)")->group(knob);
     add(app, "rolling-damping-ratio", rolling_damping_ratio_, "type C rolling damping, fraction of critical")->group(knob);
     add_flag(app, "lsd-clip-tension", lsd_clip_tension_, "LSD: clip the force at 0 (damping solved for exact eps)")->group(knob);
+    const std::string added = "Added cohesion (on top of the combination's own)";
+    add(app, "bridge-surface-tension", bridge_surface_tension_, "liquid bridge: surface tension gamma [N/m] (water 0.072; "
+                                                                "0: no bridge)")->group(added);
+    add(app, "bridge-contact-angle", bridge_contact_angle_, "liquid bridge: contact angle theta [rad], in [0, pi/2)")->group(added);
+    add(app, "bridge-volume", bridge_volume_, "liquid bridge: liquid volume V [m^3] (0: no bridge; rupture at "
+                                              "(1 + theta/2) V^(1/3))")->group(added);
+    add(app, "added-work-of-adhesion", added_work_of_adhesion_, "added JKR adhesion w [J/m^2] on top of the "
+                                                                "combination's cohesion (HSD, not with JKR cohesion)")->group(added);
 
     if (kinematics == Kinematics::Collision) {
         add(app, "speed", speed_, "normal approach speed [m/s]; with --angle: the speed |V|")->group(kin);
@@ -207,7 +215,12 @@ ContactSetup ContactOptions::resolve() {
     s.spec.work_of_adhesion = work_of_adhesion_;
     s.spec.rolling_friction = rolling_friction_;
     s.spec.rolling_damping_ratio = rolling_damping_ratio_;
+    s.spec.bridge_surface_tension = bridge_surface_tension_;
+    s.spec.bridge_contact_angle = bridge_contact_angle_;
+    s.spec.bridge_volume = bridge_volume_;
+    s.spec.added_work_of_adhesion = added_work_of_adhesion_;
     validate(s.spec, "contact");
+    AddedCohesion::check(s.spec, s.model.normal == NormalKind::HSD, s.model.cohesion == CohesionKind::JKR, "contact");
 
     require(radius_ > 0 && std::isfinite(radius_), "radius", radius_, "(0, inf) m");
     s.first.radius = radius_;
@@ -226,6 +239,7 @@ ContactSetup ContactOptions::resolve() {
         validate(b.material, "body2");
         s.second = b;
     }
+    validate_bridge_volume(s.spec, s.second ? std::min(s.first.radius, s.second->radius) : s.first.radius, "contact");
 
     if (kinematics_ == Kinematics::Collision) {
         require(std::isfinite(speed_), "speed", speed_, "finite m/s");

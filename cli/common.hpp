@@ -95,6 +95,7 @@ private:
     double stiffness_ = 0, restitution_ = 0.5, friction_ = 0.75, friction_dynamic_ = 0.25;
     double work_of_adhesion_ = 0, force_fraction_ = 0, stiffness_fraction_ = 0, adhesive_distance_ = 0;
     double rolling_friction_ = 0;
+    double bridge_surface_tension_ = 0, bridge_contact_angle_ = 0, bridge_volume_ = 0, added_work_of_adhesion_ = 0;
     double tangential_stiffness_ratio_ = 1.0, hls_floor_ = 0, rolling_damping_ratio_ = 1.0;
     bool lsd_clip_tension_ = false;
     double speed_ = 0.5, tangential_speed_ = 0, angle_ = 0, spin_ = 0, dt_ = 0;

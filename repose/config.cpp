@@ -28,6 +28,8 @@ template <class T>
 struct Field {
     const char* name;
     double T::*member;
+    bool omit_zero = false;  ///< written only when non-zero (an effect that is off leaves the stored parameters
+                             ///< of earlier runs unchanged, so `sweep --resume` still recognises them)
 };
 
 const Field<Material> kMaterialFields[] = {
@@ -44,7 +46,11 @@ const Field<InteractionSpec> kSpecFields[] = {
     {"adhesive_distance", &InteractionSpec::adhesive_distance},
     {"work_of_adhesion", &InteractionSpec::work_of_adhesion},
     {"rolling_friction", &InteractionSpec::rolling_friction},
-    {"rolling_damping_ratio", &InteractionSpec::rolling_damping_ratio}};
+    {"rolling_damping_ratio", &InteractionSpec::rolling_damping_ratio},
+    {"bridge_surface_tension", &InteractionSpec::bridge_surface_tension, true},
+    {"bridge_contact_angle", &InteractionSpec::bridge_contact_angle, true},
+    {"bridge_volume", &InteractionSpec::bridge_volume, true},
+    {"added_work_of_adhesion", &InteractionSpec::added_work_of_adhesion, true}};
 const Field<Geometry> kGeometryFields[] = {{"particle_diameter", &Geometry::particle_diameter},
                                            {"size_spread", &Geometry::size_spread},
                                            {"cylinder_diameter", &Geometry::cylinder_diameter},
@@ -86,7 +92,8 @@ void read_fields(const nlohmann::json& j, T& target, const Field<T> (&fields)[N]
 template <class T, std::size_t N>
 nlohmann::json write_fields(const T& source, const Field<T> (&fields)[N]) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& f : fields) j[f.name] = source.*(f.member);
+    for (const auto& f : fields)
+        if (!(f.omit_zero && source.*(f.member) == 0)) j[f.name] = source.*(f.member);
     return j;
 }
 
@@ -190,6 +197,14 @@ void validate(const ReposeConfig& c) {
     require(g.cylinder_height > g.particle_diameter, "geometry.cylinder_height", g.cylinder_height,
             "(1 particle diameter, inf) m");
     require(g.base_diameter > g.cylinder_diameter, "geometry.base_diameter", g.base_diameter, "(cylinder_diameter, inf) m");
+    const double r_min = 0.5 * g.particle_diameter * (1 - g.size_spread);  // the smallest size class
+    const bool hertz = c.model.normal == NormalKind::HSD, jkr = c.model.cohesion == CohesionKind::JKR;
+    for (const auto& [spec, who] : {std::pair{&c.particle_particle, "particle_particle"},
+                                    std::pair{&c.particle_cylinder, "particle_cylinder"},
+                                    std::pair{&c.particle_base, "particle_base"}}) {
+        validate_bridge_volume(*spec, r_min, who);
+        AddedCohesion::check(*spec, hertz, jkr, who);
+    }
     const Protocol& p = c.protocol;
     require(p.fill_height > g.particle_diameter && p.fill_height <= g.cylinder_height, "protocol.fill_height",
             p.fill_height, "(1 particle diameter, cylinder_height] m");

@@ -205,6 +205,8 @@ TwoBodyResult run_two_body(const TwoBodySetup& setup) {
     validate(setup.spec, "contact");
     require(setup.first.radius > 0, "radius", setup.first.radius, "(0, inf) m");
     if (setup.second) require(setup.second->radius > 0, "radius2", setup.second->radius, "(0, inf) m");
+    validate_bridge_volume(setup.spec, setup.second ? std::min(setup.first.radius, setup.second->radius) : setup.first.radius,
+                           "contact");
     require(setup.dt >= 0, "dt", setup.dt, "[0, inf) s (0 = automatic)");
     if (setup.dt > 0) {
         const double bound = estimated_contact_time(setup) / 10;
