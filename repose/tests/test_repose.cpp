@@ -171,10 +171,34 @@ BOOST_AUTO_TEST_CASE(bad_configuration_is_refused_naming_the_field) {
     BOOST_TEST(refused({{"protocol", {{"lift_sped", 0.1}}}}, "protocol.lift_sped"));
     BOOST_TEST(refused({{"combo", "LSD-mindlin-linear"}}, "Mindlin-Deresiewicz tangential requires"));
     BOOST_TEST(refused({{"combo", "HLS-coulomb-JKR"}}, "JKR cohesion requires"));
+    // added cohesion: ranges, the liquid below a particle's volume, the added JKR's rule
+    BOOST_TEST(refused({{"particle_particle", {{"bridge_contact_angle", 2.0}}}}, "particle_particle.bridge_contact_angle"));
+    BOOST_TEST(refused({{"particle_particle", {{"bridge_surface_tension", 0.072}, {"bridge_volume", 1e-6}}}},
+                       "particle_particle.bridge_volume"));
+    BOOST_TEST(refused({{"combo", "LSD-coulomb-linear"}, {"particle_base", {{"added_work_of_adhesion", 0.1}}}},
+                       "JKR cohesion requires"));
+    BOOST_TEST(refused({{"combo", "HSD-coulomb-JKR"}, {"particle_particle", {{"added_work_of_adhesion", 0.1}}}},
+                       "particle_particle.added_work_of_adhesion"));
     // a time step above the stable bound is refused before anything runs
     ReposeConfig c = reduced("HSD-coulomb-linear");
     c.numerics.dt = 1e-3;
     BOOST_CHECK_THROW(run_repose(c), InvalidParameter);
+}
+
+BOOST_AUTO_TEST_CASE(added_cohesion_fields_in_the_stored_parameters) {
+    // Off (0), the added-cohesion fields are left out of the stored parameters, so the runs stored before they
+    // existed still match (sweep --resume); set, they are written and read back.
+    const nlohmann::json plain = to_json(ReposeConfig());
+    BOOST_TEST(!plain["particle_particle"].contains("bridge_volume"));
+    BOOST_TEST(!plain["particle_particle"].contains("added_work_of_adhesion"));
+    const ReposeConfig wet = config_from_json(
+        {{"particle_particle", {{"bridge_surface_tension", 0.072}, {"bridge_contact_angle", 0.2}, {"bridge_volume", 1e-9}}}});
+    const nlohmann::json j = to_json(wet);
+    BOOST_TEST(j["particle_particle"]["bridge_surface_tension"].get<double>() == 0.072);
+    BOOST_TEST(j["particle_particle"]["bridge_contact_angle"].get<double>() == 0.2);
+    BOOST_TEST(j["particle_particle"]["bridge_volume"].get<double>() == 1e-9);
+    BOOST_TEST(!j["particle_cylinder"].contains("bridge_volume"));
+    BOOST_TEST(to_json(config_from_json(j)) == j);
 }
 
 BOOST_AUTO_TEST_CASE(results_file_holds_parameters_and_figures) {

@@ -4,6 +4,7 @@ set(SOILDEM_VERIFICATION_SUITES
   hertz_elastic
   normal_damping
   cohesion
+  liquid_bridge
   oblique_impact
   rolling
   peer_runs)
