@@ -14,8 +14,9 @@ void add_laws_command(CLI::App&);         ///< `soildem laws`: the laws, the 17 
 void add_collide_command(CLI::App&);      ///< `soildem collide`: one two-body collision
 void add_force_curve_command(CLI::App&);  ///< `soildem force-curve`: F(s) / F_t(delta) along a prescribed path
 void add_repose_command(CLI::App&);       ///< `soildem repose` (cli/repose_command.cpp; needs SOILDEM_HAVE_REPOSE)
-void add_sweep_command(CLI::App&);
+void add_sweep_command(CLI::App&);        ///< `soildem sweep` (cli/sweep_command.cpp; needs SOILDEM_HAVE_REPOSE)
 void add_calibrate_command(CLI::App&);    ///< `soildem calibrate` (cli/calibrate_command.cpp)
-void add_report_command(CLI::App&);       ///< `soildem report` and `soildem reproduce` (cli/report_command.cpp)        ///< `soildem sweep` (cli/sweep_command.cpp; needs SOILDEM_HAVE_REPOSE)
+void add_report_command(CLI::App&);       ///< `soildem report` and `soildem reproduce` (cli/report_command.cpp)
+void add_diagnose_command(CLI::App&);     ///< `soildem diagnose` and `soildem synthesize` (cli/diagnose_command.cpp)
 
 }  // namespace soildem::cli

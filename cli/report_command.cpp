@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <sstream>
 #include <cstdio>
 #include <fstream>
 #include <filesystem>
@@ -86,6 +88,11 @@ void add_report_command(CLI::App& app) {
         require(r->seeds >= 1 && r->seeds <= 1000, "seeds", r->seeds, "[1, 1000]");
         require(r->jobs >= 1 && r->jobs <= 64, "jobs", r->jobs, "[1, 64]");
         const auto start = std::chrono::steady_clock::now();
+        std::ostringstream cmp;  // which scenario is closer to the paper's Table 5
+        cmp << "# The two scenarios against the paper's Table 5\n\nWritten by `soildem reproduce`. Difference = our mean "
+               "height-method angle minus the paper's value (or the nearer end of its range), over the 17 combinations.\n\n"
+               "| scenario | RMS difference [°] | mean difference [°] | largest [°] | combinations within 3° of the paper |\n"
+               "|---|---|---|---|---|\n";
         for (const std::string scenario : {"table3_only", "table3_with_choices"}) {
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
             const std::string sweep_dir = r->out + "/" + scenario + "/sweep";
@@ -99,14 +106,36 @@ void add_report_command(CLI::App& app) {
                                        p.done, p.total, p.elapsed_s, p.eta_s, tty && p.done < p.total ? "" : "\n");
                       });
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            record_sweep(sweep_dir, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs),
-                         wall, done.ran, done.skipped);
+            if (done.ran > 0)  // a call that found everything done keeps the provenance of the call that made the runs
+                record_sweep(sweep_dir, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs),
+                             wall, done.ran, done.skipped);
             ReportOptions o;
             o.sweep = sweep_dir;
             o.out = r->out + "/" + scenario;
             o.scenario = "soils/scenarios/" + scenario + ".json";
             report(o, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
+            const auto paper = read_paper_table5(o.paper);
+            double ss = 0, sum = 0, worst = 0;
+            int n = 0, close = 0;
+            for (const auto& c : collect(read_sweep(sweep_dir)))
+                for (const auto& p : paper)
+                    if (p.id == c.id) {
+                        const double d = c.height.mean < p.min_deg ? c.height.mean - p.min_deg
+                                         : c.height.mean > p.max_deg ? c.height.mean - p.max_deg : 0.0;
+                        ss += d * d, sum += d, ++n, close += std::abs(d) <= 3;
+                        if (std::abs(d) > std::abs(worst)) worst = d;
+                    }
+            char line[256];
+            std::snprintf(line, sizeof line, "| [%s](%s/REPORT.md) | %.1f | %+.1f | %+.1f | %d of %d |\n", scenario.c_str(),
+                          scenario.c_str(), std::sqrt(ss / std::max(n, 1)), sum / std::max(n, 1), worst, close, n);
+            cmp << line;
         }
+        cmp << "\nScenario A (`table3_only`) is exactly Table 3: without rolling resistance the spheres roll and every non-JKR heap "
+               "spreads to about one layer, far below the paper's 11–27°. Scenario B (`table3_with_choices`) adds rolling resistance "
+               "and cohesion at a Bond number of 0.5–1 and lands within a few degrees of most of the paper's angles. So the paper's "
+               "unreported settings must include something that makes a pile of spheres stand: rolling resistance or non-spherical "
+               "particles (its code's usual shape proxies), and moderate cohesion.\n";
+        write_file_atomically(r->out + "/SCENARIOS.md", cmp.str());
         if (r->calibration) {  // beyond the paper: the cohesion value each combination needs, scenario B
             const std::string scenario = "table3_with_choices";
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";

@@ -50,6 +50,8 @@ struct InteractionSpec {
     double bridge_contact_angle = 0.0;   ///< theta [rad] of the liquid on the solid, in [0, pi/2)
     double bridge_volume = 0.0;          ///< V [m^3] of liquid in one bridge; 0 = no bridge
     double added_work_of_adhesion = 0.0; ///< w [J/m^2] of an added JKR adhesion (HSD only, not on top of JKR)
+    double added_force_fraction = 0.0;   ///< f_b of an added constant attraction (cementation bonds): F = f_b g min(m1,m2)
+    double added_adhesive_distance = 0.0; ///< delta_b [m]: the added constant attraction acts while the gap < delta_b
 };
 
 /// Elastic constants of a pair, mixed once.
@@ -156,6 +158,10 @@ inline void validate(const InteractionSpec& s, const std::string& who) {
             "[0, inf) m^3 (0 = no bridge)");
     require(s.added_work_of_adhesion >= 0 && std::isfinite(s.added_work_of_adhesion), who + ".added_work_of_adhesion",
             s.added_work_of_adhesion, "[0, inf) J/m^2 (0 = off)");
+    require(s.added_force_fraction >= 0 && std::isfinite(s.added_force_fraction), who + ".added_force_fraction",
+            s.added_force_fraction, "[0, inf) (0 = off)");
+    require(s.added_adhesive_distance >= 0 && std::isfinite(s.added_adhesive_distance), who + ".added_adhesive_distance",
+            s.added_adhesive_distance, "[0, inf) m");
 }
 
 /// The liquid of one bridge must be less than the smaller particle's volume (radius r_min [m]).

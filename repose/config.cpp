@@ -50,7 +50,9 @@ const Field<InteractionSpec> kSpecFields[] = {
     {"bridge_surface_tension", &InteractionSpec::bridge_surface_tension, true},
     {"bridge_contact_angle", &InteractionSpec::bridge_contact_angle, true},
     {"bridge_volume", &InteractionSpec::bridge_volume, true},
-    {"added_work_of_adhesion", &InteractionSpec::added_work_of_adhesion, true}};
+    {"added_work_of_adhesion", &InteractionSpec::added_work_of_adhesion, true},
+    {"added_force_fraction", &InteractionSpec::added_force_fraction, true},
+    {"added_adhesive_distance", &InteractionSpec::added_adhesive_distance, true}};
 const Field<Geometry> kGeometryFields[] = {{"particle_diameter", &Geometry::particle_diameter},
                                            {"size_spread", &Geometry::size_spread},
                                            {"cylinder_diameter", &Geometry::cylinder_diameter},

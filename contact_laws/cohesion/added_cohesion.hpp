@@ -2,7 +2,7 @@
 // template dimension (the repose engine instantiates every combination; a fifth slot would multiply the
 // compile time). A plain value type, the same in every Combination.
 //
-//   F_added = F_bridge + F_jkr,   pull_off_added = F_bridge + F_c   (each as its law returns it)
+//   F_added = F_bridge + F_jkr + F_bond,   pull_off_added = F_bridge + F_c + F_bond   (each as its law returns it)
 //   bridge: a pendular liquid bridge (liquid_bridge.hpp; Willett et al. 2000, Lian et al. 1993), on when
 //           bridge_surface_tension > 0 and bridge_volume > 0;
 //   jkr:    "clay cohesion", an extra JKR adhesion (jkr.hpp; Johnson, Kendall & Roberts 1971) with its own
@@ -10,6 +10,9 @@
 //           JKR adds on top of the Hertz force, so it needs a Hertzian normal law (the rule of jkr.hpp), and it
 //           is refused when the combination's cohesion is already JKR (raise work_of_adhesion instead: two
 //           JKR terms on one contact are not JKR with the summed w).
+//   bond:   "cementation", a constant attraction F_bond = f_b g min(m1, m2) while the gap < delta_b
+//           (constant_cohesion.hpp) with its own added_force_fraction f_b and added_adhesive_distance delta_b;
+//           allowed with every normal law.
 // Combination adds F_added to the normal force and pull_off_added to the Coulomb cap's 2 F_adh term; a JKR
 // neck of the added JKR counts as touching, a bridge across a gap does not (but keeps the pair active).
 // Range: max(s_c, -s_f) of the parts that are on; 0 when nothing is added.
@@ -18,6 +21,7 @@
 // History: the bridge's and the added JKR's, side by side.
 #pragma once
 
+#include "constant_cohesion.hpp"
 #include "jkr.hpp"
 #include "liquid_bridge.hpp"
 
@@ -30,9 +34,11 @@ struct AddedCohesion {
     struct Params {
         bool on = false;       ///< anything is added
         bool jkr_on = false;   ///< the added JKR is on
+        bool bond_on = false;  ///< the added constant attraction is on
         double range = 0;      ///< reach beyond touching of the added parts [m]
         LiquidBridge::Params bridge;
         JohnsonKendallRoberts::Params jkr;
+        ConstantCohesion::Params bond;
     };
     struct History {
         LiquidBridge::History bridge;
@@ -63,8 +69,16 @@ struct AddedCohesion {
             p.jkr = JohnsonKendallRoberts::make(m, g, added);
             p.jkr_on = true;
         }
-        p.on = p.bridge.on || p.jkr_on;
-        p.range = std::max(LiquidBridge::range(p.bridge), p.jkr_on ? JohnsonKendallRoberts::range(p.jkr) : 0.0);
+        if (spec.added_force_fraction > 0) {
+            InteractionSpec bond = spec;
+            bond.force_fraction = spec.added_force_fraction;
+            bond.adhesive_distance = spec.added_adhesive_distance;
+            p.bond = ConstantCohesion::make(m, g, bond);
+            p.bond_on = true;
+        }
+        p.on = p.bridge.on || p.jkr_on || p.bond_on;
+        p.range = std::max({LiquidBridge::range(p.bridge), p.jkr_on ? JohnsonKendallRoberts::range(p.jkr) : 0.0,
+                            p.bond_on ? ConstantCohesion::range(p.bond) : 0.0});
         return p;
     }
     static double range(const Params& p) { return p.range; }
@@ -92,6 +106,12 @@ struct AddedCohesion {
             out.force += j.force;
             out.pull_off += j.pull_off;
             out.contact = out.contact || j.contact;
+        }
+        if (p.bond_on) {
+            ConstantCohesion::History none;
+            const CohesionForce b = ConstantCohesion::force(p.bond, none, k);
+            out.force += b.force;
+            out.pull_off += b.pull_off;
         }
         return out;
     }

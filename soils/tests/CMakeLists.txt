@@ -9,3 +9,9 @@ target_link_libraries(test_sweep PRIVATE soildem_soils Boost::unit_test_framewor
 target_compile_definitions(test_sweep PRIVATE BOOST_TEST_DYN_LINK)
 add_test(NAME soils_sweep COMMAND test_sweep --log_level=message --color_output=no)
 set_tests_properties(soils_sweep PROPERTIES LABELS soils TIMEOUT 300)
+
+add_executable(test_diagnose test_diagnose.cpp)
+target_link_libraries(test_diagnose PRIVATE soildem_soils Boost::unit_test_framework)
+target_compile_definitions(test_diagnose PRIVATE BOOST_TEST_DYN_LINK)
+add_test(NAME soils_diagnose COMMAND test_diagnose --log_level=message --color_output=no)
+set_tests_properties(soils_diagnose PROPERTIES LABELS soils TIMEOUT 900)

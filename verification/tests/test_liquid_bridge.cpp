@@ -7,7 +7,10 @@
 //                   below the capture speed sqrt(2W/m*) the grains stay bound (never beyond s_c in 0.5 s);
 //   not a contact:  across a bridged gap the tangential spring ends; in contact the Coulomb cap is mu (F_n + F0);
 //   added JKR:      on HSD the pull-off is 1.5 pi w R* (1 %); HSD-linear-linear (k_a = 0, delta_a = 0) + added
-//                   JKR reproduces HSD-linear-JKR bit for bit; refused with LSD/HLS (naming the rule) and on JKR.
+//                   JKR reproduces HSD-linear-JKR bit for bit; refused with LSD/HLS (naming the rule) and on JKR;
+//   added bond:     LSD-coulomb-none + an added constant attraction (f_b, delta_b) reproduces LSD-coulomb-constant
+//                   (f_c = f_b, delta_a = delta_b) bit for bit along an approach-contact-separation path, and the
+//                   work to pull the grains apart from contact is F delta_b = f_b g m delta_b (closed form, 0.1 %).
 #define BOOST_TEST_MODULE liquid_bridge
 #include "common.hpp"
 
@@ -287,6 +290,40 @@ BOOST_AUTO_TEST_CASE(added_jkr_on_hsd) {
                                                                                << " steps differ");
         BOOST_TEST(differ == 0);
     }
+}
+
+BOOST_AUTO_TEST_CASE(added_bond_is_constant_cohesion) {
+    using Added = CombinationOf<NormalKind::LSD, TangentialKind::Coulomb, CohesionKind::None, RollingKind::None>;
+    using Constant = CombinationOf<NormalKind::LSD, TangentialKind::Coulomb, CohesionKind::Constant, RollingKind::None>;
+    const double fb = 3.0, db = 2.5e-4;
+    InteractionSpec a, c;
+    a.added_force_fraction = c.force_fraction = fb;
+    a.added_adhesive_distance = c.adhesive_distance = db;
+    const auto pa = Added::make(kMix, kGeom, a);
+    const auto pc = Constant::make(kMix, kGeom, c);
+    BOOST_TEST(Added::range(pa) == Constant::range(pc));
+    Added::History ha{};
+    Constant::History hc{};
+    long differ = 0, compared = 0;
+    double work = 0, prev = 2e-5;
+    for (double s = -4e-4; s < 2e-5; s += 1e-7) {  // approach, then back out to beyond delta_b
+        const Kinematics k = at(s, 1e-6, Vec3(0, 1e-3, 0), 0.1);
+        const auto fa = Added::force(pa, ha, k), fc = Constant::force(pc, hc, k);
+        differ += !(fa.normal == fc.normal && fa.tangential == fc.tangential && fa.active == fc.active);
+        ++compared;
+    }
+    for (double s = 2e-5; s > -4e-4; s -= 1e-8) {
+        const Kinematics k = at(s, 1e-6, Vec3(0, 1e-3, 0), -0.1);
+        const auto fa = Added::force(pa, ha, k), fc = Constant::force(pc, hc, k);
+        differ += !(fa.normal == fc.normal && fa.tangential == fc.tangential && fa.active == fc.active);
+        ++compared;
+        if (s < 0) work += -std::min(0.0, fa.normal) * (prev - s);  // pull against the attraction across the gap
+        prev = s;
+    }
+    BOOST_TEST_MESSAGE("LSD-coulomb-none + added bond vs LSD-coulomb-constant: " << differ << " of " << compared << " differ");
+    BOOST_TEST(differ == 0);
+    const double closed = fb * 9.81 * kMass * db;  // a step of height f_b g m and width delta_b
+    check_rel(work, closed, 1e-3, "work to separate the bond from contact: f_b g m delta_b");
 }
 
 BOOST_AUTO_TEST_CASE(added_jkr_refused_without_hertz_or_on_jkr) {

@@ -1,0 +1,99 @@
+#include "candidates.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace soildem {
+
+namespace {
+
+constexpr double kWaterSurfaceTension = 0.072;  // [N/m] at 20 C
+constexpr double kWaterDensity = 1000;          // [kg/m^3]
+
+std::string needs_covariate(const std::vector<Condition>& rows, const char* name) {
+    for (const auto& r : rows)
+        if (std::isnan(r.covariate(name, NAN))) return std::string("the data have no ") + name + " column";
+    return "";
+}
+
+std::string always(const ReposeConfig&, const std::vector<Condition>&) { return ""; }
+
+void rolling_resistance(ReposeConfig& c, const Condition&, double s) {
+    if (c.model.rolling == RollingKind::None) c.model.rolling = RollingKind::C;
+    for (InteractionSpec* x : {&c.particle_particle, &c.particle_cylinder, &c.particle_base}) x->rolling_friction = s;
+}
+
+void capillary_cohesion(ReposeConfig& c, const Condition& row, double k) {
+    const double d = c.geometry.particle_diameter;
+    const double particle_volume = M_PI * d * d * d / 6;
+    const double water = row.moisture_pct / 100 * c.particle.density / kWaterDensity * particle_volume;
+    c.particle_particle.bridge_surface_tension = k * kWaterSurfaceTension;
+    c.particle_particle.bridge_contact_angle = 0;
+    c.particle_particle.bridge_volume = 0.1 * water;
+}
+
+std::string clay_refusal(const ReposeConfig& base, const std::vector<Condition>& rows) {
+    if (base.model.normal != NormalKind::HSD) return "JKR adhesion needs a Hertzian normal law (rule: JKR only with HSD)";
+    return needs_covariate(rows, "clay_pct");
+}
+void clay_cohesion(ReposeConfig& c, const Condition& row, double w_ref) {
+    const double w = w_ref * (row.covariate("clay_pct", 0) / 30) * (row.moisture_pct / 20);
+    if (c.model.cohesion == CohesionKind::JKR) c.particle_particle.work_of_adhesion += w;  // one JKR law, more adhesion
+    else c.particle_particle.added_work_of_adhesion = w;
+}
+
+void wall_friction(ReposeConfig& c, const Condition& row, double mu) {
+    const double m = mu * row.covariate("wall_roughness", 1.0);
+    for (InteractionSpec* x : {&c.particle_cylinder, &c.particle_base}) {
+        x->friction_static = m;
+        x->friction_dynamic = m / 3;  // Table 3's soil-funnel ratio 0.6 / 0.2
+    }
+}
+
+std::string cementation_refusal(const ReposeConfig&, const std::vector<Condition>& rows) { return needs_covariate(rows, "clay_pct"); }
+void cementation(ReposeConfig& c, const Condition& row, double s) {
+    c.particle_particle.added_force_fraction = s * row.covariate("clay_pct", 0) / 30;
+    c.particle_particle.added_adhesive_distance = 0.05 * c.geometry.particle_diameter;
+}
+
+}  // namespace
+
+const std::vector<Candidate>& candidates() {
+    static const std::vector<Candidate> table = {
+        {"rolling_resistance", "particle shape as rolling resistance (type C), mu_r on every contact", "-",
+         {0, 0.05, 0.1, 0.2, 0.35}, always, rolling_resistance},
+        {"capillary_cohesion", "liquid bridges (Willett force, Lian rupture), surface tension k x water's, volume from moisture",
+         "x 0.072 N/m", {0, 0.25, 0.5, 1, 2, 5, 20}, always, capillary_cohesion},
+        {"clay_cohesion", "JKR work of adhesion growing with clay and moisture, w = s (clay/30 %)(moisture/20 %)", "J/m^2",
+         {0, 0.25, 0.5, 1, 2, 4}, clay_refusal, clay_cohesion},
+        {"wall_friction", "soil-wall friction of the cylinder and base, mu_w = s x wall_roughness", "-",
+         {0.2, 0.6, 1.0, 1.4}, always, wall_friction},
+        {"cementation", "clay bonds between aggregates, independent of water: attraction of s (clay/30 %) particle weights "
+                        "within 0.05 d", "weights", {0, 0.5, 1, 2, 4}, cementation_refusal, cementation},
+    };
+    return table;
+}
+
+const Candidate& find_candidate(const std::string& name) {
+    std::string known;
+    for (const auto& c : candidates()) {
+        if (c.name == name) return c;
+        known += (known.empty() ? "" : ", ") + c.name;
+    }
+    throw std::invalid_argument("unknown candidate effect '" + name + "' (known: " + known + ")");
+}
+
+std::vector<const Candidate*> parse_candidates(const std::string& list) {
+    std::vector<const Candidate*> out;
+    if (list.empty() || list == "all") {
+        for (const auto& c : candidates()) out.push_back(&c);
+        return out;
+    }
+    std::stringstream s(list);
+    for (std::string name; std::getline(s, name, ',');)
+        if (!name.empty()) out.push_back(&find_candidate(name));
+    return out;
+}
+
+}  // namespace soildem

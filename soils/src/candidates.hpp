@@ -1,0 +1,62 @@
+// The candidate effects `soildem diagnose` may add to a baseline: each a named model extension with one
+// strength parameter, a physical meaning, and a mapping from a measured row's conditions to simulation inputs.
+//
+// | name               | strength s (unit, grid)                   | mapping (what the row changes)                        |
+// |--------------------|-------------------------------------------|-------------------------------------------------------|
+// | rolling_resistance | mu_r [-], 0-0.35                          | rolling type C, mu_r = s on every contact (shape)     |
+// | capillary_cohesion | k [-], 0-20: gamma = k x 0.072 N/m        | Willett bridge, V from moisture (see below)           |
+// | clay_cohesion      | w_ref [J/m^2], 0-4                        | JKR w = s (clay/30 %)(moisture/20 %)                  |
+// | wall_friction      | mu_w [-], 0.2-1.4                         | cylinder and base mu_s = s x wall_roughness           |
+// | cementation        | f [weights], 0-4                          | constant attraction f_b = s clay/30 % within 0.05 d   |
+//
+// Signatures (what makes them distinguishable): rolling resistance shifts every condition alike and does not
+// scale with size; a bridge's force is 2 pi R gamma (Bond number ~ 1/d^2) and barely depends on moisture;
+// clay cohesion follows clay x moisture (and 1/d^2); wall friction follows the walls; cementation follows clay
+// only, in units of the weight (size-independent). Polydispersity (d (1 +- s)) was tried as a fifth candidate
+// and dropped: on the reduced test case its full range moved the angle by less than the seeds' scatter (<= 2.5
+// deg), so no data set could name it.
+//
+// The unit that each effect adds to the contact laws, and its verification:
+//   rolling_resistance  contact_laws/rolling/elastic_plastic_spring.hpp   verification/tests/test_rolling.cpp
+//   capillary_cohesion  contact_laws/cohesion/liquid_bridge.hpp           verification/tests/test_liquid_bridge.cpp
+//   clay_cohesion       contact_laws/cohesion/jkr.hpp (added slot)        verification/tests/test_liquid_bridge.cpp,
+//                                                                         test_cohesion.cpp
+//   wall_friction       the tangential laws against a wall                verification/tests/test_oblique_impact.cpp
+//   cementation         cohesion/added_cohesion.hpp (constant attraction) verification/tests/test_liquid_bridge.cpp
+//
+// Capillary bridge volume: gravimetric water w = moisture/100 gives each particle a water volume
+// V_w = w (rho_s/rho_w) V_p; a bridge holds 5 % of the two particles' water, V = 0.1 V_w (the LIGGGHTS
+// convention, ../shared/reference/repose-physics.md). k > 1 is cohesion scaling: the fines' capillarity lumped
+// onto 5 mm grains (a water bridge alone gives Bo ~ 0.66).
+//
+// Adding a candidate: its force as a law unit with a verification test, and one row in candidates().
+#pragma once
+
+#include "conditions.hpp"
+
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct Candidate {
+    std::string name;           ///< the name diagnose prints and --candidates takes
+    std::string meaning;        ///< one line: what the strength is physically
+    std::string unit;           ///< of the strength
+    std::vector<double> grid;   ///< calibration grid, ascending; its ends are the physical range searched
+    /// Why the effect cannot be added to this baseline with these data ("" = it can).
+    std::string (*refusal)(const ReposeConfig& baseline, const std::vector<Condition>& rows);
+    /// Switches the effect on at `strength` for the row's conditions.
+    void (*apply)(ReposeConfig&, const Condition& row, double strength);
+};
+
+/// The table of candidates, in a fixed order.
+const std::vector<Candidate>& candidates();
+
+/// Looks a candidate up by name; throws std::invalid_argument listing the known names.
+const Candidate& find_candidate(const std::string& name);
+
+/// Comma-separated list -> candidates ("all" or empty = every candidate).
+std::vector<const Candidate*> parse_candidates(const std::string& list);
+
+}  // namespace soildem

@@ -1,0 +1,135 @@
+// Finding the missing physics. `diagnose` runs a baseline combination at every measured condition, looks at
+// the residuals r = phi_measured - phi_simulated (where the baseline misses most, and how r trends with each
+// covariate), then for each candidate effect (soils/src/candidates.hpp) calibrates its one strength and scores
+// it; it names the effect that explains the gap, adds it, re-runs, and may repeat on what is left.
+//
+//   prediction  phi_c(row, s): mean over seeds of the height-method angle, simulated on the candidate's grid
+//               of strengths and interpolated linearly in s;
+//   calibration s* = argmin SSE(s) = sum_rows (phi_meas - phi_c(row, s))^2 over the grid's range (a dense scan,
+//               then GSL's Brent minimiser in the best bracket);
+//   misfit      RMSE = sqrt(SSE/n);
+//   BIC         n ln(SSE/n) + p ln n, p = number of calibrated strengths (the baseline's current model: 0 more);
+//               delta_bic = BIC(candidate) - BIC(current model);
+//   LOSO        leave one soil out: calibrate on the other soils, predict the held-out soil's rows; RMSE;
+//   naming      the candidate of lowest BIC is named when delta_bic <= -6 ("strong" evidence, Kass & Raftery
+//               1995) and its LOSO error is below the current model's RMSE (it predicts soils it was not fitted
+//               to); otherwise the verdict is "none";
+//   gap         RMSE over conditions of the current model, before; after, from new runs at s* (not the
+//               interpolant).
+// Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`.
+// Every simulation goes through a RunCache, so rounds, candidates and calls share identical runs.
+#pragma once
+
+#include "candidates.hpp"
+#include "conditions.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+/// Simulated angles by their full configuration (parameters and seed). Optionally backed by a JSON-lines
+/// file: runs already in it are not repeated, so an interrupted diagnosis resumes where it stopped.
+class RunCache {
+public:
+    explicit RunCache(std::string file = "");
+    bool find(const std::string& key, double& angle_deg);
+    void store(const std::string& key, double angle_deg);
+    std::size_t made() const { return made_; }
+    std::size_t reused() const { return reused_; }
+    void count_reuse() { ++reused_; }
+
+private:
+    std::string file_;
+    std::map<std::string, double> angle_;
+    std::size_t made_ = 0, reused_ = 0;
+    std::mutex lock_;
+};
+
+/// Height-method angles of the configurations, `jobs` runs at a time, each run once (cache).
+/// `progress(done, total)` is called after every run made here. A run that goes unstable (soildem::Unstable)
+/// gives NaN when `unstable_is_nan` (a candidate's strength beyond what the time step resolves), else throws.
+std::vector<double> simulate(const std::vector<ReposeConfig>&, RunCache&, int jobs,
+                             const std::function<void(std::size_t, std::size_t)>& progress = {},
+                             bool unstable_is_nan = false);
+
+/// One effect switched on at a strength.
+struct AddedEffect {
+    const Candidate* candidate = nullptr;
+    double strength = 0;
+};
+
+/// The simulation of one row: conditions applied, then each effect in order, then the seed.
+ReposeConfig config_for(const ReposeConfig& baseline, const Condition& row, const std::vector<AddedEffect>& effects,
+                        unsigned long seed);
+
+struct Trend {  ///< ordinary least squares of the residual on one covariate
+    std::string covariate;
+    double slope = 0, r2 = 0, p_value = 1;  ///< p: two-sided t test of slope = 0 (GSL), NaN with < 3 distinct values
+};
+
+struct CandidateScore {
+    std::string name, refusal;      ///< refusal: why it was not tried ("" = tried)
+    std::string note;               ///< e.g. the grid was cut where runs went unstable
+    double strength = 0, rmse_deg = 0, bic = 0, delta_bic = 0, loso_rmse_deg = 0;
+    std::vector<double> grid;       ///< strengths simulated
+    std::vector<std::vector<double>> grid_deg;  ///< [grid point][row] mean angle
+};
+
+struct DiagnosisRound {
+    std::vector<AddedEffect> effects;       ///< the model going in (baseline + effects named before)
+    std::vector<double> before_deg, before_sd_deg;  ///< per row
+    double gap_before_deg = 0, bic_before = 0;
+    std::size_t largest_row = 0;            ///< the row with the largest |residual|
+    std::vector<Trend> trends;
+    std::vector<CandidateScore> scores;
+    std::string named_effect = "none";
+    double strength = NAN, delta_bic = NAN;
+    std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
+    double gap_after_deg = NAN;
+    std::string verdict;                    ///< one sentence: why this effect, or why none (the stop rule)
+};
+
+struct DiagnoseOptions {
+    int seeds = 3;              ///< seeds per condition (1, 2, ... ; synthesize uses others)
+    int jobs = 2;
+    int max_rounds = 2;
+    double bic_threshold = -6;  ///< name an effect only when delta_bic <= this
+    bool progress = true;
+};
+
+struct Diagnosis {
+    std::string baseline;                   ///< combination name
+    std::vector<DiagnosisRound> rounds;     ///< the last has named_effect "none" unless max_rounds stopped it
+    double wall_time_s = 0;
+    std::size_t runs_made = 0, runs_reused = 0;
+};
+
+Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& rows,
+                   const std::vector<const Candidate*>& candidates, const DiagnoseOptions&, RunCache&);
+
+/// The figures as JSON: named_effect, strength, gap_before_deg, gap_after_deg, delta_bic (of the first
+/// round), largest_disagreement, candidates (first round's scores), rounds (everything), residual_trends.
+nlohmann::json to_json(const Diagnosis&, const std::vector<Condition>& rows);
+
+/// diagnosis.md, diagnosis.json, diagnosis.csv (per condition: measured, before, after) and diagnosis.png
+/// (measured vs simulated, before and after) into `dir`, atomically.
+void write_diagnosis(const std::string& dir, const Diagnosis&, const std::vector<Condition>& rows,
+                     const std::string& command);
+
+/// The candidate effects' table as Markdown (name, meaning, strength unit, range) for reports.
+std::string candidates_table();
+
+/// "Measured" data by simulation: the baseline with `hidden` effects on, at every row's conditions, mean over
+/// `sim_seeds` seeds 1000 n + 1, 1000 n + 2, ... (never the diagnosis's seeds 1, 2, ...), plus Gaussian noise
+/// of sd `noise_deg` (GSL, seeded with n). angle_min/max_deg = angle -+ max(2 noise, seeds' sd).
+std::vector<Condition> synthesize(const ReposeConfig& baseline, std::vector<Condition> rows,
+                                  const std::vector<AddedEffect>& hidden, double noise_deg, unsigned long n,
+                                  int sim_seeds, int jobs, RunCache&);
+
+}  // namespace soildem

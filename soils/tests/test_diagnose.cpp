@@ -1,0 +1,148 @@
+// The diagnosis workflow proven on data whose missing effect we hid ourselves (reduced size).
+//
+// Scenario: a reduced lifted-cylinder test (cylinder 25 x 30 mm on a 65 mm base, lift 0.25 m/s) with baseline
+// HSD-coulomb-constant (Table 3, f_c = 0.5; walls mu 0.3, the modeller's guess), at eight conditions: two soils
+// (clay 15, 50 %) x four moistures (8-32 %), with 4 or 5 mm spheres (~200 or ~100) and wall roughness 0.4 or
+// 1.6, each soil taking all four size x roughness pairs (so size, walls, clay and moisture vary independently). `synthesize` hides one effect at a strength between grid
+// points, simulating with seeds 1001... (the diagnosis uses 1, 2, 3: it never sees the same realisations), and
+// adds 0.3 deg of noise. The workflow, started from the baseline, must
+//   - name the hidden effect,
+//   - recover its strength within a tolerance stated per effect (a fraction of the searched range: the
+//     reduced heaps are ~6 particles tall, so one seed's angle scatters by 1-2 deg),
+//   - and shrink the gap (RMSE over conditions, from new runs) by at least half;
+// with nothing hidden it must name none; with two effects hidden it must find both in two rounds.
+// Three seeds per condition (synthesize: 1001-1003 ..., diagnose: 1-3).
+#define BOOST_TEST_MODULE diagnose
+#include <boost/test/unit_test.hpp>
+
+#include "soils/src/diagnose.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+using namespace soildem;
+
+namespace {
+
+ReposeConfig reduced_baseline() {
+    ReposeConfig c;
+    c.model = parse_combination("HSD-coulomb-constant");
+    c.geometry.particle_diameter = 4e-3;
+    c.geometry.cylinder_diameter = 25e-3;
+    c.geometry.cylinder_height = 30e-3;
+    c.geometry.base_diameter = 65e-3;
+    c.protocol.fill_height = 30e-3;
+    c.protocol.lift_max_height = 0.06;
+    c.protocol.lift_speed = 0.25;  // reduced test: the lift is 60 % of a reduced run's time at 0.1 m/s
+    c.protocol.settle_max_time = 0.3;
+    for (InteractionSpec* w : {&c.particle_cylinder, &c.particle_base}) {  // the modeller's guess: polished steel
+        w->friction_static = 0.3;
+        w->friction_dynamic = 0.1;
+    }
+    c.numerics.threads = 1;
+    c.numerics.progress = false;
+    return c;
+}
+
+std::vector<Condition> conditions() {
+    // two soils x four moistures; within each soil the particle size (4 / 5 mm) and the wall roughness
+    // (0.4 / 1.6) take all four pairs, so size, walls, clay and moisture vary independently and every candidate
+    // has its own signature (rolling: the same shift for a size; capillary: a cohesive jump that saturates;
+    // clay: clay x moisture; walls: roughness; cementation: clay only)
+    const double clay[] = {15, 50}, moisture[] = {8, 16, 24, 32};
+    const double d[2][4] = {{4e-3, 4e-3, 5e-3, 5e-3}, {5e-3, 5e-3, 4e-3, 4e-3}};
+    const double rough[2][4] = {{0.4, 1.6, 0.4, 1.6}, {1.6, 0.4, 1.6, 0.4}};
+    const char* soil[] = {"sandy", "heavy"};
+    std::vector<Condition> rows;
+    for (int s = 0; s < 2; ++s)
+        for (int m = 0; m < 4; ++m) {
+            Condition c;
+            c.soil = soil[s];
+            c.moisture_pct = moisture[m];
+            c.covariates = {{"clay_pct", clay[s]}, {"wall_roughness", rough[s][m]}, {"particle_diameter_m", d[s][m]}};
+            rows.push_back(c);
+        }
+    return rows;
+}
+
+RunCache& cache() {  // one cache for the whole suite: the diagnoses share their grid runs
+    static RunCache c;
+    return c;
+}
+
+DiagnoseOptions options(int rounds) {
+    DiagnoseOptions o;
+    o.seeds = 3;
+    o.jobs = 2;
+    o.max_rounds = rounds;
+    o.progress = false;
+    return o;
+}
+
+Diagnosis run(const std::vector<AddedEffect>& hidden, int rounds, unsigned long noise_seed) {
+    const ReposeConfig base = reduced_baseline();
+    const auto data = synthesize(base, conditions(), hidden, 0.3, noise_seed, 3, 2, cache());
+    const Diagnosis d = diagnose(base, data, parse_candidates("all"), options(rounds), cache());
+    for (const auto& R : d.rounds) {
+        BOOST_TEST_MESSAGE("  data:" << [&] {
+            std::ostringstream o;
+            for (std::size_t i = 0; i < R.before_deg.size(); ++i) o << " " << std::round(R.before_deg[i] * 10) / 10;
+            return o.str();
+        }() << " (model in)");
+        BOOST_TEST_MESSAGE("  round: named " << R.named_effect << " strength " << R.strength << " gap " << R.gap_before_deg
+                                               << " -> " << R.gap_after_deg << " | " << R.verdict);
+        for (const auto& s : R.scores)
+        {
+            std::ostringstream g;
+            for (std::size_t k = 0; k < s.grid.size(); ++k) {
+                g << " [" << s.grid[k] << ":";
+                for (double a : s.grid_deg[k]) g << " " << std::round(a * 10) / 10;
+                g << "]";
+            }
+            BOOST_TEST_MESSAGE("    " << s.name << " s=" << s.strength << " rmse=" << s.rmse_deg << " dBIC=" << s.delta_bic
+                                      << " loso=" << s.loso_rmse_deg << " " << s.refusal << s.note << g.str());
+        }
+    }
+    BOOST_TEST_MESSAGE("  runs made so far " << cache().made());
+    return d;
+}
+
+void check_recovery(const std::string& effect, double strength, double relative_tolerance, unsigned long seed) {
+    BOOST_TEST_MESSAGE("hidden " << effect << " at " << strength);
+    const Candidate& c = find_candidate(effect);
+    const Diagnosis d = run({{&c, strength}}, 1, seed);
+    const DiagnosisRound& R = d.rounds.front();
+    BOOST_TEST(R.named_effect == effect);
+    BOOST_TEST(std::abs(R.strength - strength) <= relative_tolerance * strength,
+               "strength " << R.strength << " vs hidden " << strength << " (tolerance " << relative_tolerance * 100 << " %)");
+    BOOST_TEST(R.gap_after_deg <= 0.5 * R.gap_before_deg, "gap " << R.gap_before_deg << " -> " << R.gap_after_deg);
+}
+
+}  // namespace
+
+// Tolerances on the recovered strength, relative to the hidden one: 35 % (a heap of ~6 layers moves by ~4 deg
+// per layer; the grids are 4-7 points wide and the response is steep between some of them).
+BOOST_AUTO_TEST_CASE(hidden_rolling_resistance) { check_recovery("rolling_resistance", 0.15, 0.35, 11); }
+BOOST_AUTO_TEST_CASE(hidden_capillary_cohesion) { check_recovery("capillary_cohesion", 1.5, 0.35, 12); }
+BOOST_AUTO_TEST_CASE(hidden_clay_cohesion) { check_recovery("clay_cohesion", 0.7, 0.35, 13); }
+BOOST_AUTO_TEST_CASE(hidden_wall_friction) { check_recovery("wall_friction", 1.2, 0.35, 14); }
+BOOST_AUTO_TEST_CASE(hidden_cementation) { check_recovery("cementation", 1.5, 0.35, 15); }
+
+BOOST_AUTO_TEST_CASE(nothing_hidden_names_none) {
+    BOOST_TEST_MESSAGE("hidden none");
+    const Diagnosis d = run({}, 1, 16);
+    BOOST_TEST(d.rounds.front().named_effect == "none");
+}
+
+BOOST_AUTO_TEST_CASE(two_hidden_effects_found_in_two_rounds) {
+    BOOST_TEST_MESSAGE("hidden rolling_resistance + clay_cohesion");
+    const Diagnosis d =
+        run({{&find_candidate("rolling_resistance"), 0.15}, {&find_candidate("clay_cohesion"), 0.7}}, 2, 17);
+    BOOST_TEST_REQUIRE(d.rounds.size() >= 2u);
+    std::vector<std::string> named;
+    for (const auto& R : d.rounds)
+        if (R.named_effect != "none") named.push_back(R.named_effect);
+    std::sort(named.begin(), named.end());
+    BOOST_TEST((named == std::vector<std::string>{"clay_cohesion", "rolling_resistance"}));
+}
