@@ -63,5 +63,14 @@ if command -v gnuplot >/dev/null; then
   check "PNG file" bash -c "head -c 4 '$tmp/f.png' | grep -q PNG && [[ ! -e '$tmp/f.png.tmp' ]]"
 fi
 
+if "$soildem" diagnose --help >/dev/null 2>&1; then
+  printf 'soil,moisture_pct,angle_deg,angle_min_deg,angle_max_deg,clay_pct\ns,10,20,19,21,15\n' > "$tmp/m.csv"
+  check "synthesize refuses an unknown effect" refused "unknown candidate effect 'glue'" synthesize --baseline 3.2.1 --hidden glue --strength 1 --conditions "$tmp/m.csv" --out "$tmp/h.csv"
+  check "synthesize refuses a strength out of range" refused "strength of rolling_resistance" synthesize --baseline 3.2.1 --hidden rolling_resistance --strength 9 --conditions "$tmp/m.csv" --out "$tmp/h.csv"
+  check "synthesize refuses a missing column" refused "missing column 'moisture_pct'" synthesize --baseline 3.2.1 --conditions <(echo 'soil,x') --out "$tmp/h.csv"
+  check "diagnose refuses a bad angle range" refused "angle_min_deg <= angle_deg" diagnose --baseline 3.2.1 --measured <(printf 'soil,moisture_pct,angle_deg,angle_min_deg,angle_max_deg\ns,10,20,21,22\n')
+  check "no half-written synthetic data" test ! -e "$tmp/h.csv"
+fi
+
 echo "cli_smoke: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]
