@@ -334,6 +334,13 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
         const CandidateScore* best = nullptr;
         for (const auto& s : R.scores)
             if (s.refusal.empty() && (!best || s.bic < best->bic)) best = &s;
+        // BIC units within 2 of each other are no evidence either way (Kass & Raftery): among such rivals the one
+        // that predicts held-out soils better is taken
+        const CandidateScore* by_bic = best;
+        for (const auto& s : R.scores)
+            if (best && s.refusal.empty() && s.bic - by_bic->bic < 2 && std::isfinite(s.loso_rmse_deg) &&
+                s.loso_rmse_deg < best->loso_rmse_deg)
+                best = &s;
         if (!best) {
             R.verdict = "no candidate could be tried";
         } else if (best->delta_bic > o.bic_threshold) {
@@ -346,7 +353,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
         } else {
             const CandidateScore* second = nullptr;  // a rival this close is not told apart by these data
             for (const auto& s : R.scores)
-                if (s.refusal.empty() && &s != best && s.bic - best->bic < 2 && (!second || s.bic < second->bic)) second = &s;
+                if (s.refusal.empty() && &s != best && std::abs(s.bic - best->bic) < 2 && (!second || s.bic < second->bic)) second = &s;
             R.named_effect = best->name;
             R.strength = best->strength;
             R.delta_bic = best->delta_bic;
@@ -357,8 +364,10 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
             R.verdict = best->name + " at " + fmt("%.4g", best->strength) + ": delta BIC " + fmt("%.1f", best->delta_bic) +
                         ", LOSO RMSE " + fmt("%.2f", best->loso_rmse_deg) + " deg; gap " + fmt("%.2f", R.gap_before_deg) +
                         " -> " + fmt("%.2f", R.gap_after_deg) + " deg in new runs" +
-                        (second ? "; but " + second->name + " fits almost as well (BIC within " + fmt("%.1f", second->bic - best->bic) +
-                                      "): these data cannot tell them apart, add a condition that moves one and not the other"
+                        (second ? "; " + second->name + " fits about as well (BIC " + fmt("%+.1f", second->bic - best->bic) +
+                                      ", LOSO RMSE " + fmt("%.2f", second->loso_rmse_deg) +
+                                      " deg): BIC cannot tell them apart, the held-out error decides; a condition that moves one "
+                                      "and not the other would settle it"
                                 : std::string());
         }
         const bool stop = R.named_effect == "none";
@@ -459,7 +468,8 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
        << " runs made, " << d.runs_reused << " reused, wall time " << fmt("%.0f", d.wall_time_s) << " s.\n\n"
        << "Method (soils/src/diagnose.hpp): residual r = φ_measured − φ_simulated; each candidate's strength calibrated by "
           "least squares on a grid of simulations (linear interpolation, GSL Brent); BIC = n ln(SSE/n) + p ln n; an effect is "
-          "named when ΔBIC ≤ −6 and its leave-one-soil-out RMSE is below the current model's.\n\n"
+          "named when ΔBIC ≤ −6 and its leave-one-soil-out (LOSO) RMSE is below the current model's; between rivals within 2 "
+          "BIC units the lower LOSO error decides.\n\n"
        << candidates_table() << "\n";
     for (std::size_t k = 0; k < d.rounds.size(); ++k) {
         const auto& R = d.rounds[k];

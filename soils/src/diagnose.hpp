@@ -13,7 +13,8 @@
 //   LOSO        leave one soil out: calibrate on the other soils, predict the held-out soil's rows; RMSE;
 //   naming      the candidate of lowest BIC is named when delta_bic <= -6 ("strong" evidence, Kass & Raftery
 //               1995) and its LOSO error is below the current model's RMSE (it predicts soils it was not fitted
-//               to); otherwise the verdict is "none";
+//               to); otherwise the verdict is "none". Rivals within 2 BIC units of the lowest are no evidence
+//               either way: among them the lowest LOSO error is taken, and the verdict names the rival;
 //   gap         RMSE over conditions of the current model, before; after, from new runs at s* (not the
 //               interpolant).
 // Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`.
