@@ -132,7 +132,8 @@ void add_report_command(CLI::App& app) {
         }
         cmp << "\nScenario A (`table3_only`) is exactly Table 3: without rolling resistance the spheres roll and every non-JKR heap "
                "spreads to about one layer, far below the paper's 11–27°. Scenario B (`table3_with_choices`) adds rolling resistance "
-               "and cohesion at a Bond number of 0.5–1 and lands within a few degrees of most of the paper's angles. So the paper's "
+               "and cohesion at a Bond number of 0.5–1 and is the closer of the two by the RMS difference above (its largest "
+               "misses are the JKR columns, which stand at 42° where the paper's pile slumped). So the paper's "
                "unreported settings must include something that makes a pile of spheres stand: rolling resistance or non-spherical "
                "particles (its code's usual shape proxies), and moderate cohesion.\n";
         write_file_atomically(r->out + "/SCENARIOS.md", cmp.str());
