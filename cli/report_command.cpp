@@ -41,7 +41,8 @@ void record_sweep(const std::string& dir, const std::string& command, double wal
                       json{{"command", command}, {"wall_time_s", wall}, {"runs_made", ran}, {"runs_kept_from_before", kept}}.dump(1) + "\n");
 }
 
-void report(const ReportOptions& o, const std::string& command, double wall) {
+/// Writes the report and returns the angles it was made from.
+std::vector<CombinationAngles> report(const ReportOptions& o, const std::string& command, double wall) {
     const auto runs = read_sweep(o.sweep);
     if (runs.empty()) throw std::runtime_error("no run results in '" + o.sweep + "/runs' (run `soildem sweep` first)");
     std::string made_by = command, provenance;
@@ -54,9 +55,11 @@ void report(const ReportOptions& o, const std::string& command, double wall) {
             provenance = std::to_string(j.value("runs_made", 0)) + " runs made by that call, " +
                          std::to_string(j.value("runs_kept_from_before", 0)) + " kept from an earlier call with the same parameters";
     }
-    write_report(o.out, collect(runs), read_measured(o.measured), read_paper_table5(o.paper),
+    auto angles = collect(runs);
+    write_report(o.out, angles, read_measured(o.measured), read_paper_table5(o.paper),
                  {o.scenario, made_by, wall, provenance, o.sweep + "/runs", read_paper_table6(o.paper6)});
     std::fprintf(stderr, "report: %zu runs -> %s/REPORT.md\n", runs.size(), o.out.c_str());
+    return angles;
 }
 
 struct ReproduceOptions {
@@ -113,15 +116,15 @@ void add_report_command(CLI::App& app) {
             o.sweep = sweep_dir;
             o.out = r->out + "/" + scenario;
             o.scenario = "soils/scenarios/" + scenario + ".json";
-            report(o, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
+            const auto angles =
+                report(o, "soildem reproduce --seeds " + std::to_string(r->seeds) + " --jobs " + std::to_string(r->jobs), wall);
             const auto paper = read_paper_table5(o.paper);
             double ss = 0, sum = 0, worst = 0;
             int n = 0, close = 0;
-            for (const auto& c : collect(read_sweep(sweep_dir)))
+            for (const auto& c : angles)
                 for (const auto& p : paper)
                     if (p.id == c.id) {
-                        const double d = c.height.mean < p.min_deg ? c.height.mean - p.min_deg
-                                         : c.height.mean > p.max_deg ? c.height.mean - p.max_deg : 0.0;
+                        const double d = p.difference(c.height.mean);
                         ss += d * d, sum += d, ++n, close += std::abs(d) <= 3;
                         if (std::abs(d) > std::abs(worst)) worst = d;
                     }

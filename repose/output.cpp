@@ -185,8 +185,21 @@ ParticleSnapshot read_particles_hdf5(const std::string& path) {
     return snap;
 }
 
+bool draw_with_gnuplot(const std::string& png, const std::string& script, const std::vector<std::string>& scratch) {
+    const std::string gp = png + ".gp.tmp";
+    {
+        std::ofstream s(gp);
+        s << script;
+    }
+    const bool drawn = std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) == 0 && std::filesystem::exists(png + ".tmp");
+    if (drawn) std::filesystem::rename(png + ".tmp", png);
+    else std::filesystem::remove(png + ".tmp");
+    std::filesystem::remove(gp);
+    for (const auto& f : scratch) std::filesystem::remove(f);
+    return drawn;
+}
+
 bool write_heap_png(const std::string& path, const ReposeConfig& cfg, const ReposeResult& r, const std::string& title) {
-    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
     const std::string stem = path + ".tmp";
     {
         std::ofstream d(stem + ".dat");
@@ -196,7 +209,7 @@ bool write_heap_png(const std::string& path, const ReposeConfig& cfg, const Repo
     const double R = 0.5 * cfg.geometry.base_diameter * 1e3;
     const auto& h = r.heap;
     std::ostringstream gp;
-    gp << "set terminal pngcairo size 900,420 font 'sans,11'\nset output '" << stem << ".png'\n"
+    gp << "set terminal pngcairo size 900,420 font 'sans,11'\nset output '" << path << ".tmp'\n"
        << "set size ratio -1\nset xrange [" << -R - 5 << ":" << R + 5 << "]\nset yrange [-2:"
        << std::max(70.0, h.height * 1e3 + 10) << "]\n"
        << "set xlabel 'x [mm]'\nset ylabel 'z [mm]'\nset key top right\n"
@@ -214,16 +227,7 @@ bool write_heap_png(const std::string& path, const ReposeConfig& cfg, const Repo
        << "plot '" << stem << ".dat' using 1:2:3 with circles fc rgb '#a0522d' fs transparent solid 0.5 noborder title 'particles',"
        << (std::isfinite(h.angle_fit_deg) ? " fit_line(x) with lines lw 2 lc rgb '#1f4e9a' title 'flank fit'," : "")
        << " 2*" << h.height * 1e3 << "/" << 2 * R << "*(" << R << "-abs(x)) with lines dt 2 lc rgb '#333333' title 'atan(2H/D)'\n";
-    {
-        std::ofstream s(stem + ".gp");
-        s << gp.str();
-    }
-    const int rc = std::system(("gnuplot '" + stem + ".gp' 2>/dev/null").c_str());
-    std::filesystem::remove(stem + ".dat");
-    std::filesystem::remove(stem + ".gp");
-    if (rc != 0 || !std::filesystem::exists(stem + ".png")) return false;
-    std::filesystem::rename(stem + ".png", path);
-    return true;
+    return draw_with_gnuplot(path, gp.str(), {stem + ".dat"});
 }
 
 }  // namespace soildem

@@ -31,6 +31,10 @@ ParticleSnapshot read_particles_hdf5(const std::string& path);
 /// Returns false (and leaves no file) when gnuplot is not available.
 bool write_heap_png(const std::string& path, const ReposeConfig&, const ReposeResult&, const std::string& title);
 
+/// Runs a gnuplot script that must draw PNG.tmp; renames it to PNG (no half-drawn picture ever has the final name)
+/// and removes the script and the `scratch` files. Returns false, leaving no PNG, when gnuplot fails or is absent.
+bool draw_with_gnuplot(const std::string& png, const std::string& script, const std::vector<std::string>& scratch = {});
+
 /// Atomic text write: PATH.tmp then rename.
 void write_file_atomically(const std::string& path, const std::string& content);
 

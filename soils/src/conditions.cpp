@@ -1,5 +1,6 @@
 #include "conditions.hpp"
 
+#include "measured.hpp"
 #include "repose/output.hpp"
 
 #include <cmath>
@@ -21,20 +22,6 @@ double Condition::value(const std::string& name) const {
     return name == "moisture_pct" ? moisture_pct : covariate(name, NAN);
 }
 
-namespace {
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out;
-    std::string f;
-    std::istringstream in(line);
-    while (std::getline(in, f, ',')) {
-        while (!f.empty() && (f.back() == '\r' || f.back() == ' ')) f.pop_back();
-        while (!f.empty() && f.front() == ' ') f.erase(f.begin());
-        out.push_back(f);
-    }
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
-}
-}  // namespace
 
 std::vector<Condition> read_conditions(const std::string& path, bool need_angles) {
     std::ifstream in(path);
@@ -42,7 +29,7 @@ std::vector<Condition> read_conditions(const std::string& path, bool need_angles
     std::string line;
     while (std::getline(in, line) && (line.empty() || line[0] == '#')) {
     }
-    const std::vector<std::string> header = split(line);
+    const std::vector<std::string> header = split_csv(line);
     std::map<std::string, std::size_t> col;
     for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
     const char* angle_cols[] = {"angle_deg", "angle_min_deg", "angle_max_deg"};
@@ -54,7 +41,7 @@ std::vector<Condition> read_conditions(const std::string& path, bool need_angles
     std::vector<Condition> rows;
     for (int number = 2; std::getline(in, line); ++number) {
         if (line.empty() || line[0] == '#') continue;
-        const auto f = split(line);
+        const auto f = split_csv(line);
         auto field = [&](const std::string& name) -> std::string {
             const auto it = col.find(name);
             return it == col.end() || it->second >= f.size() ? std::string() : f[it->second];

@@ -511,7 +511,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
     write_file_atomically(dir + "/diagnosis.md", md.str());
 
     // figure: measured (with its range) and simulated per condition, before and after
-    const std::string dat = dir + "/diagnosis.dat.tmp", gp = dir + "/diagnosis.gp.tmp", png = dir + "/diagnosis.png";
+    const std::string dat = dir + "/diagnosis.dat.tmp", png = dir + "/diagnosis.png";
     {
         std::ofstream o(dat);
         for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -522,7 +522,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
         }
     }
     {
-        std::ofstream s(gp);
+        std::ostringstream s;
         s << "set terminal pngcairo size 1000,520 font 'sans,10'\nset output '" << png << ".tmp'\nset ylabel 'angle of repose [deg]'\n"
           << "set xtics rotate by -40 noenhanced\nset key top left\nset grid ytics\nset xrange [-0.7:" << rows.size() - 0.3 << "]\n"
           << "set title 'measured vs simulated: " << d.baseline << " before and after the named effects' noenhanced\n"
@@ -533,10 +533,8 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
             s << ", '" << dat << "' using 1:" << 7 + k << " with linespoints pt 6 lc rgb '" << colours[k % 3] << "' title '+ "
               << named[k]->named_effect << " (" << fmt("%.3g", named[k]->strength) << ")' noenhanced";
         s << "\n";
+        draw_with_gnuplot(png, s.str(), {dat});
     }
-    if (std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) == 0 && fs::exists(png + ".tmp")) fs::rename(png + ".tmp", png);
-    fs::remove(dat);
-    fs::remove(gp);
 }
 
 std::string candidates_table() {

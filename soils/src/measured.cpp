@@ -9,16 +9,18 @@
 
 namespace soildem {
 
-namespace {
 std::vector<std::string> split_csv(const std::string& line) {
     std::vector<std::string> out;
     std::string field;
     std::istringstream in(line);
-    while (std::getline(in, field, ',')) out.push_back(field);
+    while (std::getline(in, field, ',')) {
+        while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) field.pop_back();
+        while (!field.empty() && field.front() == ' ') field.erase(field.begin());
+        out.push_back(field);
+    }
     if (!line.empty() && line.back() == ',') out.emplace_back();
     return out;
 }
-}  // namespace
 
 std::vector<MeasuredCell> read_measured(const std::string& path) {
     std::ifstream in(path);

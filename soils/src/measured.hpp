@@ -19,6 +19,9 @@ struct MeasuredCell {
     double angle_min_deg = 0, angle_max_deg = 0, angle_mean_deg = 0;
 };
 
+/// One CSV line split at commas, each field stripped of surrounding blanks and a trailing CR (no quoting).
+std::vector<std::string> split_csv(const std::string& line);
+
 /// Reads soils/data/table4_measured.csv (header names the columns; extra columns are ignored).
 /// Throws std::runtime_error naming the file, line and column on malformed input.
 std::vector<MeasuredCell> read_measured(const std::string& path);

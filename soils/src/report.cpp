@@ -102,17 +102,9 @@ std::string fixed(double x, int digits = 1) {
 }
 std::string cell_name(const MeasuredCell& c) { return c.soil + " " + c.moisture_band + " %"; }
 
-/// Runs a gnuplot script that draws STEM.png.tmp from STEM.dat.tmp; renames the picture into place and removes
-/// the scratch files (no half-drawn PNG is ever left under the final name).
+/// A figure STEM.png drawn from its data STEM.dat.tmp (removed afterwards).
 void plot(const fs::path& stem, const std::string& script) {
-    const std::string gp = stem.string() + ".gp.tmp", png = stem.string() + ".png";
-    {
-        std::ofstream s(gp);
-        s << script;
-    }
-    if (std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) == 0 && fs::exists(png + ".tmp")) fs::rename(png + ".tmp", png);
-    fs::remove(stem.string() + ".dat.tmp");
-    fs::remove(gp);
+    draw_with_gnuplot(stem.string() + ".png", script, {stem.string() + ".dat.tmp"});
 }
 /// A grid of side views (x-z projection) of one run per combination, drawn from the runs' HDF5 files.
 /// Returns false when the files are not there (a report made from committed summaries only).
@@ -173,7 +165,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
         const auto it = paper_by_id.find(c.id);
         const double pmin = it != paper_by_id.end() ? it->second.min_deg : NAN;
         const double pmax = it != paper_by_id.end() ? it->second.max_deg : NAN;
-        const double diff = c.height.mean < pmin ? c.height.mean - pmin : (c.height.mean > pmax ? c.height.mean - pmax : 0.0);
+        const double diff = it != paper_by_id.end() ? it->second.difference(c.height.mean) : NAN;
         auto stat = [](const SeedStatistics& s) {
             if (s.n == 0) return std::string("–");
             return fixed(s.mean) + (s.n > 1 ? " ± " + fixed(s.stddev) : std::string());

@@ -17,6 +17,8 @@ struct PaperAngle {
     std::string id, combination;
     double min_deg = 0, max_deg = 0;
     std::string match;
+    /// phi minus the paper's value, or minus the nearer end of its range; 0 inside the range [deg].
+    double difference(double phi) const { return phi < min_deg ? phi - min_deg : phi > max_deg ? phi - max_deg : 0.0; }
 };
 std::vector<PaperAngle> read_paper_table5(const std::string& path);
 
