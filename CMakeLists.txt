@@ -30,6 +30,7 @@ find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 # contact_laws/: the laws, their combinations and the rules (Eigen only)
 add_library(soildem_contact_laws
   contact_laws/normal/damping.cpp
+  contact_laws/parameters.cpp
   contact_laws/registry.cpp)
 target_include_directories(soildem_contact_laws PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(soildem_contact_laws PUBLIC Eigen3::Eigen)

@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -79,7 +80,7 @@ PairGeometry ContactSetup::pair_geometry() const {
 
 CLI::Option* ContactOptions::add_flag(CLI::App* app, const std::string& name, bool& value, const std::string& help) {
     CLI::Option* opt = app->add_flag("--" + name, value, help);
-    entries_[name] = {opt, [&value](const json& j) { value = j.get<bool>(); }};
+    entries_[name] = {opt, [&value](const json& j) { value = j.get<bool>(); }, name};
     return opt;
 }
 
@@ -96,10 +97,15 @@ void ContactOptions::add_to(CLI::App* app, Kinematics kinematics) {
 
     auto* combo = add(app, "combo", combo_, "paper combination by name or id, e.g. HSD-mindlin-JKR or 3.3.3 "
                                             "(see `soildem laws`)")->group(law);
-    add(app, "normal", normal_, "normal law: LSD | HLS | HSD")->group(law)->excludes(combo);
-    add(app, "tangential", tangential_, "tangential law: none | linear | coulomb | mindlin")->group(law)->excludes(combo);
-    add(app, "cohesion", cohesion_, "cohesion law: none | constant | linear | JKR")->group(law)->excludes(combo);
-    add(app, "rolling", rolling_, "rolling resistance: none | A | C")->group(law);
+    const auto names = [](const auto& laws) {
+        std::string s;
+        for (const LawInfo& l : laws) s += (s.empty() ? "" : " | ") + std::string(l.name);
+        return s;
+    };
+    add(app, "normal", normal_, "normal law: " + names(slot_laws<Slot::Normal>))->group(law)->excludes(combo);
+    add(app, "tangential", tangential_, "tangential law: " + names(slot_laws<Slot::Tangential>))->group(law)->excludes(combo);
+    add(app, "cohesion", cohesion_, "cohesion law: " + names(slot_laws<Slot::Cohesion>))->group(law)->excludes(combo);
+    add(app, "rolling", rolling_, "rolling resistance: " + names(slot_laws<Slot::Rolling>))->group(law);
 
     add(app, "radius", radius_, "radius of body 1 [m] (Table 3: diameter 5 mm)")->group(mat);
     auto* r2 = add(app, "radius2", radius2_, "radius of body 2 [m] (default: --radius)")->group(mat)->default_str("");
@@ -111,28 +117,7 @@ void ContactOptions::add_to(CLI::App* app, Kinematics kinematics) {
     add(app, "poisson2", poisson2_, "Poisson's ratio of body 2 or the wall (default: --poisson; wall: 0.25)")->group(mat)->default_str("");
     add(app, "density2", density2_, "density of body 2 [kg/m^3] (default: --density)")->group(mat)->default_str("");
 
-    add(app, "stiffness", stiffness_, "normal stiffness K of LSD/HLS [N/m] (0: from E*L)")->group(knob);
-    add(app, "restitution", restitution_, "coefficient of restitution, in (0, 1]")->group(knob);
-    add(app, "friction", friction_, "static friction coefficient mu_s")->group(knob);
-    add(app, "friction-dynamic", friction_dynamic_, "dynamic friction coefficient mu_d (default: --friction if "
-                                                    "given, else 0.25)")->group(knob);
-    add(app, "work-of-adhesion", work_of_adhesion_, "JKR work of adhesion w [J/m^2] (pull-off 1.5 pi w R*)")->group(knob);
-    add(app, "force-fraction", force_fraction_, "constant cohesion: F_a = f_c g min(m1, m2)")->group(knob);
-    add(app, "stiffness-fraction", stiffness_fraction_, "linear cohesion: F_a = k_a K (s + delta_a), k_a in [0, 1]")->group(knob);
-    add(app, "adhesive-distance", adhesive_distance_, "reach delta_a of constant/linear cohesion [m]")->group(knob);
-    add(app, "rolling-friction", rolling_friction_, "rolling resistance coefficient mu_r")->group(knob);
-    add(app, "tangential-stiffness-ratio", tangential_stiffness_ratio_, "K_t/K_n of the linear spring Coulomb limit")->group(knob);
-    add(app, "hls-floor", hls_floor_, "HLS unloading floor lambda in [0, 1) (0: Walton-Braun)")->group(knob);
-    add(app, "rolling-damping-ratio", rolling_damping_ratio_, "type C rolling damping, fraction of critical")->group(knob);
-    add_flag(app, "lsd-clip-tension", lsd_clip_tension_, "LSD: clip the force at 0 (damping solved for exact eps)")->group(knob);
-    const std::string added = "Added cohesion (on top of the combination's own)";
-    add(app, "bridge-surface-tension", bridge_surface_tension_, "liquid bridge: surface tension gamma [N/m] (water 0.072; "
-                                                                "0: no bridge)")->group(added);
-    add(app, "bridge-contact-angle", bridge_contact_angle_, "liquid bridge: contact angle theta [rad], in [0, pi/2)")->group(added);
-    add(app, "bridge-volume", bridge_volume_, "liquid bridge: liquid volume V [m^3] (0: no bridge; rupture at "
-                                              "(1 + theta/2) V^(1/3))")->group(added);
-    add(app, "added-work-of-adhesion", added_work_of_adhesion_, "added JKR adhesion w [J/m^2] on top of the "
-                                                                "combination's cohesion (HSD, not with JKR cohesion)")->group(added);
+    add_parameter_flags(app, knob, "Added cohesion (on top of the combination's own)");
 
     if (kinematics == Kinematics::Collision) {
         add(app, "speed", speed_, "normal approach speed [m/s]; with --angle: the speed |V|")->group(kin);
@@ -144,6 +129,31 @@ void ContactOptions::add_to(CLI::App* app, Kinematics kinematics) {
     } else {
         speed_ = 1e-3;  // quasi-static by default
         add(app, "speed", speed_, "rate at which the path is driven [m/s] (|ds/dt| or |v_t|; sets the damping)")->group(kin);
+    }
+}
+
+void ContactOptions::add_parameter_flags(CLI::App* app, const std::string& group, const std::string& added_group) {
+    for (const auto& f : interaction_fields()) {
+        std::string flag = f.name;
+        std::replace(flag.begin(), flag.end(), '_', '-');
+        const std::vector<std::string> readers = laws_reading(f.name);
+        const bool added = !readers.empty() && readers.front() == "added cohesion";
+        const std::string help = std::string(f.help) + " [" + allowed_text(f) + "]";
+        const std::string names = "--" + flag + (f.alias ? std::string(",--") + f.alias : "");
+        CLI::Option* opt;
+        Entry e;
+        if (f.flag) {
+            bool& value = spec_.*(f.flag);
+            opt = app->add_flag(names, value, help);
+            e = {opt, [&value](const json& j) { value = j.get<bool>(); }, flag};
+        } else {
+            double& value = spec_.*(f.number);
+            opt = app->add_option(names, value, help)->capture_default_str();
+            e = {opt, [&value](const json& j) { value = j.get<double>(); }, flag};
+        }
+        opt->group(added ? added_group : group);
+        entries_[flag] = e;
+        if (f.alias) entries_[f.alias] = e;
     }
 }
 
@@ -179,7 +189,7 @@ void ContactOptions::load_config() {
             throw std::runtime_error("config " + config_ + ": key '" + raw_key + "' has the wrong type (" +
                                      value.dump() + ")");
         }
-        from_config_.insert(key);
+        from_config_.insert(it->second.name);
     }
     // keys that exclude each other on the command line must do so in the file too
     if (given("combo") && (given("normal") || given("tangential") || given("cohesion")))
@@ -195,32 +205,18 @@ ContactSetup ContactOptions::resolve() {
 
     if (given("combo")) {
         s.model = parse_combination(combo_);
-        if (given("rolling")) s.model.rolling = parse_rolling(rolling_);
+        if (given("rolling")) s.model.rolling = parse_law<Slot::Rolling>(rolling_);
     } else {
-        s.model = ModelChoice{parse_normal(normal_), parse_tangential(tangential_), parse_cohesion(cohesion_),
-                              parse_rolling(rolling_)};
+        s.model = ModelChoice{parse_law<Slot::Normal>(normal_), parse_law<Slot::Tangential>(tangential_),
+                              parse_law<Slot::Cohesion>(cohesion_), parse_law<Slot::Rolling>(rolling_)};
     }
     check_compatible(s.model);
 
-    s.spec.restitution = restitution_;
-    s.spec.friction_static = friction_;
-    s.spec.friction_dynamic = given("friction-dynamic") ? friction_dynamic_ : given("friction") ? friction_ : 0.25;
-    s.spec.stiffness = stiffness_;
-    s.spec.tangential_stiffness_ratio = tangential_stiffness_ratio_;
-    s.spec.hls_floor = hls_floor_;
-    s.spec.lsd_clip_tension = lsd_clip_tension_;
-    s.spec.force_fraction = force_fraction_;
-    s.spec.stiffness_fraction = stiffness_fraction_;
-    s.spec.adhesive_distance = adhesive_distance_;
-    s.spec.work_of_adhesion = work_of_adhesion_;
-    s.spec.rolling_friction = rolling_friction_;
-    s.spec.rolling_damping_ratio = rolling_damping_ratio_;
-    s.spec.bridge_surface_tension = bridge_surface_tension_;
-    s.spec.bridge_contact_angle = bridge_contact_angle_;
-    s.spec.bridge_volume = bridge_volume_;
-    s.spec.added_work_of_adhesion = added_work_of_adhesion_;
+    s.spec = spec_;
+    // mu_d follows --friction when only that is given (a single friction coefficient), else Table 3's 0.25
+    if (!given("friction-dynamic")) s.spec.friction_dynamic = given("friction-static") ? spec_.friction_static : 0.25;
     validate(s.spec, "contact");
-    AddedCohesion::check(s.spec, s.model.normal == NormalKind::HSD, s.model.cohesion == CohesionKind::JKR, "contact");
+    AddedCohesion::check(s.spec, info(s.model.normal), info(s.model.cohesion), "contact");
 
     require(radius_ > 0 && std::isfinite(radius_), "radius", radius_, "(0, inf) m");
     s.first.radius = radius_;

@@ -4,6 +4,7 @@
 // leading dashes; flags given on the command line win).
 #pragma once
 
+#include "contact_laws/parameters.hpp"
 #include "contact_laws/registry.hpp"
 #include "repose/output.hpp"
 #include "verification/two_body.hpp"
@@ -63,7 +64,7 @@ public:
     template <class T>
     CLI::Option* add(CLI::App* app, const std::string& name, T& value, const std::string& help) {
         CLI::Option* opt = app->add_option("--" + name, value, help)->capture_default_str();
-        entries_[name] = {opt, [&value](const json& j) { value = j.get<T>(); }};
+        entries_[name] = {opt, [&value](const json& j) { value = j.get<T>(); }, name};
         return opt;
     }
     CLI::Option* add_flag(CLI::App* app, const std::string& name, bool& value, const std::string& help);
@@ -81,7 +82,10 @@ private:
     struct Entry {
         CLI::Option* option = nullptr;
         std::function<void(const json&)> set;
+        std::string name;  ///< the canonical name (an alias's entry points to its field's)
     };
+    /// Adds one flag per row of the parameter table (contact_laws/parameters.hpp), bound to spec_.
+    void add_parameter_flags(CLI::App* app, const std::string& group, const std::string& added_group);
     std::map<std::string, Entry> entries_;
     std::set<std::string> from_config_;
     Kinematics kinematics_ = Kinematics::Collision;
@@ -92,12 +96,7 @@ private:
     double young_ = 1.4e6, poisson_ = 0.35, density_ = 2650;
     double young2_ = 0, poisson2_ = 0, density2_ = 0;
     bool wall_ = false;
-    double stiffness_ = 0, restitution_ = 0.5, friction_ = 0.75, friction_dynamic_ = 0.25;
-    double work_of_adhesion_ = 0, force_fraction_ = 0, stiffness_fraction_ = 0, adhesive_distance_ = 0;
-    double rolling_friction_ = 0;
-    double bridge_surface_tension_ = 0, bridge_contact_angle_ = 0, bridge_volume_ = 0, added_work_of_adhesion_ = 0;
-    double tangential_stiffness_ratio_ = 1.0, hls_floor_ = 0, rolling_damping_ratio_ = 1.0;
-    bool lsd_clip_tension_ = false;
+    InteractionSpec spec_;  ///< the contact parameters, one flag per field
     double speed_ = 0.5, tangential_speed_ = 0, angle_ = 0, spin_ = 0, dt_ = 0;
 };
 

@@ -20,7 +20,7 @@ ReposeConfig baseline_config(const std::string& config, const std::string& combo
     ReposeConfig base;
     if (!config.empty()) base = load_config(config);
     if (!combo.empty()) {
-        const RollingKind rolling = base.model.rolling;
+        const RollingId rolling = base.model.rolling;
         base.model = parse_combination(combo);
         if (combo.find('+') == std::string::npos) base.model.rolling = rolling;  // keep the file's rolling choice
     }

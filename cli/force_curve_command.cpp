@@ -180,13 +180,8 @@ void write_png(const Curve& c, const ContactSetup& setup, const ForceCurveOption
           << " Pa, nu = " << format_number(setup.first.material.poisson) << ", R = " << format_number(setup.first.radius)
           << " m, eps = " << format_number(setup.spec.restitution);
     std::ostringstream sub;
-    if (setup.model.cohesion == CohesionKind::JKR) sub << "w = " << format_number(setup.spec.work_of_adhesion) << " J/m^2, ";
-    if (setup.model.cohesion == CohesionKind::Linear)
-        sub << "k_a = " << format_number(setup.spec.stiffness_fraction) << ", delta_a = "
-            << format_number(setup.spec.adhesive_distance) << " m, ";
-    if (setup.model.cohesion == CohesionKind::Constant)
-        sub << "f_c = " << format_number(setup.spec.force_fraction) << ", delta_a = "
-            << format_number(setup.spec.adhesive_distance) << " m, ";
+    if (const std::string cohesion = parameter_summary(info(setup.model.cohesion), setup.spec); !cohesion.empty())
+        sub << cohesion << ", ";
     if (!normal)
         sub << "mu_s = " << format_number(setup.spec.friction_static) << ", mu_d = "
             << format_number(setup.spec.friction_dynamic) << ", held overlap " << format_number(c.max_overlap) << " m, ";
@@ -240,8 +235,8 @@ void run(ForceCurveOptions& o) {
     require(o.max_tangential >= 0 && std::isfinite(o.max_tangential), "max-tangential", o.max_tangential,
             "[0, inf) m (0: 1.5 mu_s max-overlap)");
     require(o.steps >= 10 && o.steps <= 10000000, "steps", o.steps, "[10, 1e7]");
-    if (o.path == "tangential" && c.model.tangential == TangentialKind::None)
-        throw InvalidParameter("--path tangential needs a tangential law (--tangential linear|coulomb|mindlin)");
+    if (o.path == "tangential" && info(c.model.tangential).is_none)
+        throw InvalidParameter("--path tangential needs a tangential law (--tangential, see `soildem laws`)");
 
     const Curve curve = dispatch(c.model, [&]<class Model>() { return drive<Model>(c, o); });
     const std::string csv = curve_csv(curve);

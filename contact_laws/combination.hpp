@@ -13,23 +13,10 @@
 #pragma once
 
 #include "cohesion/added_cohesion.hpp"
-#include "cohesion/constant_cohesion.hpp"
-#include "cohesion/jkr.hpp"
-#include "cohesion/linear_cohesion.hpp"
-#include "cohesion/no_cohesion.hpp"
-#include "normal/hertz_spring_dashpot.hpp"
-#include "normal/hysteretic_linear_spring.hpp"
-#include "normal/linear_spring_dashpot.hpp"
-#include "rolling/constant_moment.hpp"
-#include "rolling/elastic_plastic_spring.hpp"
-#include "rolling/no_rolling.hpp"
-#include "tangential/coulomb_limit.hpp"
-#include "tangential/linear_spring_coulomb.hpp"
-#include "tangential/mindlin_deresiewicz.hpp"
-#include "tangential/no_friction.hpp"
+#include "kinematics.hpp"
 
+#include <algorithm>
 #include <string>
-#include <type_traits>
 
 namespace soildem {
 
@@ -56,14 +43,13 @@ struct Combination {
     };
 
     static std::string name() {
-        return std::string(Normal::name) + "-" + Tangential::name + "-" + Cohesion::name +
-               (std::string(Rolling::name) == "none" ? "" : std::string("+rolling-") + Rolling::name);
+        return std::string(Normal::info.name) + "-" + Tangential::info.name + "-" + Cohesion::info.name +
+               (Rolling::info.is_none ? "" : std::string("+rolling-") + Rolling::info.name);
     }
 
     static Params make(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& s) {
         return {Normal::make(m, g, s), Tangential::make(m, g, s), Cohesion::make(m, g, s), Rolling::make(m, g, s),
-                AddedCohesion::make(m, g, s, std::is_same_v<Normal, HertzSpringDashpot>,
-                                    std::is_same_v<Cohesion, JohnsonKendallRoberts>)};
+                AddedCohesion::make(m, g, s, Normal::info, Cohesion::info)};
     }
 
     /// How far beyond touching (a gap, in m) this model still exerts a force: the cohesions' reach.

@@ -1,7 +1,6 @@
 // Duration of one binary collision, for choosing time steps (not for verification: the suites use the
-// closed forms in verification/closed_forms.hpp).
-//   HSD: elastic Hertz t_c = 2.868266 (m*^2 / (R* E*^2 v))^(1/5) at impact speed v (Johnson 1985)
-//   LSD: undamped pi sqrt(m*/K);  HLS: pi sqrt(m*/K2) with the stiffer unloading branch K2 = K/eps^2
+// closed forms in verification/closed_forms.hpp). Each normal law states its own (`contact_time`); this
+// picks the chosen one's.
 //   Rayleigh time of a sphere: T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = E / (2(1+nu))
 #pragma once
 
@@ -11,13 +10,20 @@
 
 namespace soildem {
 
-inline double contact_time_estimate(NormalKind normal, const PairMaterial& m, const PairGeometry& g,
+namespace detail {
+template <class... Laws>
+double contact_time_of(LawList<Laws...>, std::size_t index, const PairMaterial& m, const PairGeometry& g,
+                       const InteractionSpec& spec, double speed) {
+    static constexpr double (*table[])(const PairMaterial&, const PairGeometry&, const InteractionSpec&, double) = {
+        &Laws::contact_time...};
+    return table[index](m, g, spec, speed);
+}
+}  // namespace detail
+
+/// The chosen normal law's contact time at impact speed `speed` [s].
+inline double contact_time_estimate(NormalId normal, const PairMaterial& m, const PairGeometry& g,
                                     const InteractionSpec& spec, double speed) {
-    if (normal == NormalKind::HSD)
-        return 2.868266 * std::pow(g.mass_eff * g.mass_eff / (g.radius_eff * m.young_eff * m.young_eff * speed), 0.2);
-    double k = linear_stiffness(m, g, spec);
-    if (normal == NormalKind::HLS) k /= spec.restitution * spec.restitution;
-    return M_PI * std::sqrt(g.mass_eff / k);
+    return detail::contact_time_of(NormalLaws{}, normal.index, m, g, spec, speed);
 }
 
 inline double rayleigh_time(const Material& m, double radius) {

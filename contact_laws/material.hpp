@@ -22,36 +22,36 @@ namespace soildem {
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 inline constexpr double kGravity = 9.81;  ///< [m/s^2], used by the constant cohesion force fraction
 
-/// An elastic solid: a particle species or a wall.
+/// An elastic solid: a particle species or a wall (fields: parameters.cpp).
 struct Material {
-    double young = 1.4e6;    ///< Young's modulus E [Pa] (+inf: rigid); Table 3: 1.4 MPa
-    double poisson = 0.35;   ///< Poisson's ratio nu, in (-1, 0.5]; Table 3: 0.35
-    double density = 2650;   ///< [kg/m^3] (walls: unused); not given by the paper
+    double young = 1.4e6;    // Table 3
+    double poisson = 0.35;   // Table 3
+    double density = 2650;   // not given by the paper
 };
 
-/// Everything a user may set about one kind of interaction (particle-particle or particle-wall).
-/// Each law reads the fields it needs; unused fields are ignored.
+/// Everything a user may set about one kind of interaction (particle-particle or particle-wall), with its
+/// default. Units, ranges and help: parameters.cpp (one table); which law reads what: the laws' `info`.
 struct InteractionSpec {
-    double restitution = 0.5;          ///< coefficient of restitution eps in (0, 1] (LSD, HSD, HLS, Mindlin damping)
-    double friction_static = 0.75;     ///< mu_s, >= 0 (Table 3 soil-soil 0.75)
-    double friction_dynamic = 0.25;    ///< mu_d, >= 0 (Table 3 soil-soil 0.25)
-    double stiffness = 0;              ///< normal stiffness K of LSD/HLS [N/m]; 0 = from E*L (Rocky)
-    double tangential_stiffness_ratio = 1.0; ///< r_K = K_t/K_n of the linear spring Coulomb limit
-    double hls_floor = 0.0;            ///< lambda of HLS: unloading force floor lambda*K_nl*s (0 = Walton-Braun)
-    bool lsd_clip_tension = false;     ///< LSD: clip the force at 0 (damping then solved for exact eps)
-    double force_fraction = 0.0;       ///< f_c of constant cohesion: F_a = f_c g min(m1,m2)
-    double stiffness_fraction = 0.0;   ///< k_a of linear cohesion: F_a = k_a K_lin (s + delta_a)
-    double adhesive_distance = 0.0;    ///< delta_a [m]: constant/linear cohesion act while the gap < delta_a
-    double work_of_adhesion = 0.0;     ///< w [J/m^2] of JKR (w = 2 gamma for a surface energy gamma per surface)
-    double rolling_friction = 0.0;     ///< mu_r, rolling resistance coefficient (dimensionless, R_r = R*)
-    double rolling_damping_ratio = 1.0; ///< eta_r of type C rolling (fraction of critical damping)
+    double restitution = 0.5;
+    double friction_static = 0.75;   // Table 3 soil-soil
+    double friction_dynamic = 0.25;  // Table 3 soil-soil
+    double stiffness = 0;
+    double tangential_stiffness_ratio = 1.0;
+    double hls_floor = 0.0;
+    bool lsd_clip_tension = false;
+    double force_fraction = 0.0;
+    double stiffness_fraction = 0.0;
+    double adhesive_distance = 0.0;
+    double work_of_adhesion = 0.0;
+    double rolling_friction = 0.0;
+    double rolling_damping_ratio = 1.0;
     // Added cohesion (cohesion/added_cohesion.hpp), on top of the combination's own cohesion; 0 = off.
-    double bridge_surface_tension = 0.0; ///< gamma [N/m] of a pendular liquid bridge (water 0.072); 0 = no bridge
-    double bridge_contact_angle = 0.0;   ///< theta [rad] of the liquid on the solid, in [0, pi/2)
-    double bridge_volume = 0.0;          ///< V [m^3] of liquid in one bridge; 0 = no bridge
-    double added_work_of_adhesion = 0.0; ///< w [J/m^2] of an added JKR adhesion (HSD only, not on top of JKR)
-    double added_force_fraction = 0.0;   ///< f_b of an added constant attraction (cementation bonds): F = f_b g min(m1,m2)
-    double added_adhesive_distance = 0.0; ///< delta_b [m]: the added constant attraction acts while the gap < delta_b
+    double bridge_surface_tension = 0.0;
+    double bridge_contact_angle = 0.0;
+    double bridge_volume = 0.0;
+    double added_work_of_adhesion = 0.0;
+    double added_force_fraction = 0.0;
+    double added_adhesive_distance = 0.0;
 };
 
 /// Elastic constants of a pair, mixed once.
@@ -128,47 +128,6 @@ inline void require(bool ok, const std::string& field, double value, const std::
     if (!ok) {
         throw InvalidParameter(field + " = " + format_value(value) + " is outside the allowed range " + allowed);
     }
-}
-
-inline void validate(const Material& m, const std::string& who) {
-    require(m.young > 0, who + ".young", m.young, "(0, inf] Pa");
-    require(m.poisson > -1 && m.poisson <= 0.5, who + ".poisson", m.poisson, "(-1, 0.5]");
-    require(m.density > 0 && std::isfinite(m.density), who + ".density", m.density, "(0, inf) kg/m^3");
-}
-
-inline void validate(const InteractionSpec& s, const std::string& who) {
-    require(s.restitution > 0 && s.restitution <= 1, who + ".restitution", s.restitution, "(0, 1]");
-    require(s.friction_static >= 0 && std::isfinite(s.friction_static), who + ".friction_static", s.friction_static, "[0, inf)");
-    require(s.friction_dynamic >= 0 && s.friction_dynamic <= s.friction_static + 1e-15, who + ".friction_dynamic",
-            s.friction_dynamic, "[0, friction_static]");
-    require(s.stiffness >= 0 && std::isfinite(s.stiffness), who + ".stiffness", s.stiffness, "[0, inf) N/m (0 = from E*L)");
-    require(s.tangential_stiffness_ratio > 0, who + ".tangential_stiffness_ratio", s.tangential_stiffness_ratio, "(0, inf)");
-    require(s.hls_floor >= 0 && s.hls_floor < 1, who + ".hls_floor", s.hls_floor, "[0, 1)");
-    require(s.force_fraction >= 0, who + ".force_fraction", s.force_fraction, "[0, inf)");
-    require(s.stiffness_fraction >= 0 && s.stiffness_fraction <= 1, who + ".stiffness_fraction", s.stiffness_fraction, "[0, 1]");
-    require(s.adhesive_distance >= 0, who + ".adhesive_distance", s.adhesive_distance, "[0, inf) m");
-    require(s.work_of_adhesion >= 0, who + ".work_of_adhesion", s.work_of_adhesion, "[0, inf) J/m^2");
-    require(s.rolling_friction >= 0, who + ".rolling_friction", s.rolling_friction, "[0, inf)");
-    require(s.rolling_damping_ratio >= 0, who + ".rolling_damping_ratio", s.rolling_damping_ratio, "[0, inf)");
-    require(s.bridge_surface_tension >= 0 && std::isfinite(s.bridge_surface_tension), who + ".bridge_surface_tension",
-            s.bridge_surface_tension, "[0, inf) N/m (0 = no bridge)");
-    require(s.bridge_contact_angle >= 0 && s.bridge_contact_angle < M_PI / 2, who + ".bridge_contact_angle",
-            s.bridge_contact_angle, "[0, pi/2) rad");
-    require(s.bridge_volume >= 0 && std::isfinite(s.bridge_volume), who + ".bridge_volume", s.bridge_volume,
-            "[0, inf) m^3 (0 = no bridge)");
-    require(s.added_work_of_adhesion >= 0 && std::isfinite(s.added_work_of_adhesion), who + ".added_work_of_adhesion",
-            s.added_work_of_adhesion, "[0, inf) J/m^2 (0 = off)");
-    require(s.added_force_fraction >= 0 && std::isfinite(s.added_force_fraction), who + ".added_force_fraction",
-            s.added_force_fraction, "[0, inf) (0 = off)");
-    require(s.added_adhesive_distance >= 0 && std::isfinite(s.added_adhesive_distance), who + ".added_adhesive_distance",
-            s.added_adhesive_distance, "[0, inf) m");
-}
-
-/// The liquid of one bridge must be less than the smaller particle's volume (radius r_min [m]).
-inline void validate_bridge_volume(const InteractionSpec& s, double r_min, const std::string& who) {
-    const double v_min = 4.0 / 3.0 * M_PI * r_min * r_min * r_min;
-    require(s.bridge_volume < v_min, who + ".bridge_volume", s.bridge_volume,
-            "[0, " + format_value(v_min) + ") m^3 (below the smaller particle's volume)");
 }
 
 }  // namespace soildem

@@ -1,49 +1,82 @@
-// The table from names to laws: the 17 combinations of the seed's Table 2, the compatibility rules, parsing
-// of names ("HSD-mindlin-JKR") and ids ("3.3.3"), and the one place that turns a run-time choice into a
-// compiled Combination type (`dispatch`). Nothing else in soildem switches on a law's name.
+// Run-time choices of laws, read from the lists in laws.hpp: ids, names, the compatibility rules (derived from
+// the laws' traits), the combinations of the seed's Table 2, parsing of names ("HSD-mindlin-JKR") and ids
+// ("3.3.3"), and `dispatch`, the one place a run-time choice becomes a compiled Combination type.
 #pragma once
 
 #include "combination.hpp"
+#include "laws.hpp"
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace soildem {
 
-enum class NormalKind { LSD, HLS, HSD };
-enum class TangentialKind { None, Linear, Coulomb, Mindlin };
-enum class CohesionKind { None, Constant, Linear, JKR };
-enum class RollingKind { None, A, C };
+template <Slot> struct SlotLaws;
+template <> struct SlotLaws<Slot::Normal> { using type = NormalLaws; };
+template <> struct SlotLaws<Slot::Tangential> { using type = TangentialLaws; };
+template <> struct SlotLaws<Slot::Cohesion> { using type = CohesionLaws; };
+template <> struct SlotLaws<Slot::Rolling> { using type = RollingLaws; };
+
+/// A law chosen at run time: its position in its slot's list.
+template <Slot S>
+struct LawId {
+    std::uint8_t index = 0;
+    friend constexpr bool operator==(LawId, LawId) = default;
+};
+using NormalId = LawId<Slot::Normal>;
+using TangentialId = LawId<Slot::Tangential>;
+using CohesionId = LawId<Slot::Cohesion>;
+using RollingId = LawId<Slot::Rolling>;
+
+namespace detail {
+template <class Law, class... Laws>
+constexpr std::size_t index_in(LawList<Laws...>) {
+    std::size_t i = 0, found = sizeof...(Laws);
+    ((std::is_same_v<Law, Laws> ? found = i : ++i), ...);
+    return found;
+}
+template <std::size_t I, class List> struct LawAt;
+template <std::size_t I, class... Laws> struct LawAt<I, LawList<Laws...>> {
+    using type = std::tuple_element_t<I, std::tuple<Laws...>>;
+};
+template <class... Laws>
+constexpr auto infos_of(LawList<Laws...>) { return std::array<LawInfo, sizeof...(Laws)>{Laws::info...}; }
+}  // namespace detail
+
+/// The id of a law type, e.g. law_id<HertzSpringDashpot>.
+template <class Law>
+inline constexpr LawId<Law::info.slot> law_id{
+    static_cast<std::uint8_t>(detail::index_in<Law>(typename SlotLaws<Law::info.slot>::type{}))};
+
+/// Every law of a slot, in list order.
+template <Slot S>
+inline constexpr auto slot_laws = detail::infos_of(typename SlotLaws<S>::type{});
+
+template <Slot S>
+constexpr const LawInfo& info(LawId<S> id) { return slot_laws<S>[id.index]; }
+template <Slot S>
+std::string_view to_string(LawId<S> id) { return info(id).name; }
+
+/// A law by name (case-insensitive); throws IncompatibleModel listing the slot's names.
+template <Slot S> LawId<S> parse_law(std::string_view name);
 
 struct ModelChoice {
-    NormalKind normal = NormalKind::HSD;
-    TangentialKind tangential = TangentialKind::Coulomb;
-    CohesionKind cohesion = CohesionKind::JKR;
-    RollingKind rolling = RollingKind::None;
+    NormalId normal = law_id<HertzSpringDashpot>;
+    TangentialId tangential = law_id<CoulombLimit>;
+    CohesionId cohesion = law_id<JohnsonKendallRoberts>;
+    RollingId rolling = law_id<NoRolling>;
     friend bool operator==(const ModelChoice&, const ModelChoice&) = default;
 };
 
-std::string_view to_string(NormalKind);
-std::string_view to_string(TangentialKind);
-std::string_view to_string(CohesionKind);
-std::string_view to_string(RollingKind);
 /// Full display name, e.g. "HSD-mindlin-JKR" or "HSD-mindlin-JKR+rolling-C".
 std::string to_string(const ModelChoice&);
-
-/// Long, human names ("Hertzian spring-dashpot").
-std::string_view describe(NormalKind);
-std::string_view describe(TangentialKind);
-std::string_view describe(CohesionKind);
-std::string_view describe(RollingKind);
-
-NormalKind parse_normal(std::string_view);          ///< LSD | HLS | HSD (case-insensitive)
-TangentialKind parse_tangential(std::string_view);  ///< none | linear | coulomb | mindlin
-CohesionKind parse_cohesion(std::string_view);      ///< none | constant | linear | JKR
-RollingKind parse_rolling(std::string_view);        ///< none | A | C
 
 /// One row of Table 2.
 struct PaperCombination {
@@ -51,14 +84,11 @@ struct PaperCombination {
     std::string name;  ///< "LSD-linear-constant" ...
     ModelChoice choice;
 };
+/// The combinations of Table 2: every compatible choice of the Table 2 laws, none slot empty, no rolling.
 const std::vector<PaperCombination>& paper_combinations();
 
-/// A compatibility rule: text, and whether a choice breaks it.
-struct CompatibilityRule {
-    std::string text;
-    bool (*violated)(const ModelChoice&);
-};
-const std::vector<CompatibilityRule>& compatibility_rules();
+/// The text of every compatibility rule (one per law with a requirement), as refusals quote it.
+std::vector<std::string> compatibility_rules();
 
 /// Thrown for an unknown name or a choice that breaks a rule; the message names the rule.
 struct IncompatibleModel : std::invalid_argument {
@@ -77,83 +107,55 @@ ModelChoice parse_combination(std::string_view, bool paper_only = false);
 /// The paper's id of a choice without rolling ("3.2.3"), or "" if it is not one of the 17.
 std::string paper_id(const ModelChoice&);
 
-// ---- compile-time side: kind -> law type -------------------------------------------------------------
-template <NormalKind> struct NormalLawOf;
-template <> struct NormalLawOf<NormalKind::LSD> { using type = LinearSpringDashpot; };
-template <> struct NormalLawOf<NormalKind::HLS> { using type = HystereticLinearSpring; };
-template <> struct NormalLawOf<NormalKind::HSD> { using type = HertzSpringDashpot; };
-template <TangentialKind> struct TangentialLawOf;
-template <> struct TangentialLawOf<TangentialKind::None> { using type = NoFriction; };
-template <> struct TangentialLawOf<TangentialKind::Linear> { using type = LinearSpringCoulomb; };
-template <> struct TangentialLawOf<TangentialKind::Coulomb> { using type = CoulombLimit; };
-template <> struct TangentialLawOf<TangentialKind::Mindlin> { using type = MindlinDeresiewicz; };
-template <CohesionKind> struct CohesionLawOf;
-template <> struct CohesionLawOf<CohesionKind::None> { using type = NoCohesion; };
-template <> struct CohesionLawOf<CohesionKind::Constant> { using type = ConstantCohesion; };
-template <> struct CohesionLawOf<CohesionKind::Linear> { using type = LinearCohesion; };
-template <> struct CohesionLawOf<CohesionKind::JKR> { using type = JohnsonKendallRoberts; };
-template <RollingKind> struct RollingLawOf;
-template <> struct RollingLawOf<RollingKind::None> { using type = NoRolling; };
-template <> struct RollingLawOf<RollingKind::A> { using type = ConstantMomentRolling; };
-template <> struct RollingLawOf<RollingKind::C> { using type = ElasticPlasticRolling; };
+// ---- compile-time side: every choice is a position in the product of the four lists -------------------
+inline constexpr std::size_t kModelCount =
+    NormalLaws::size * TangentialLaws::size * CohesionLaws::size * RollingLaws::size;
 
-/// The compatibility rules as a compile-time predicate, so incompatible combinations are never compiled.
-template <NormalKind N, TangentialKind T, CohesionKind C>
-inline constexpr bool compatible_v =
-    N == NormalKind::HSD || (T != TangentialKind::Mindlin && C != CohesionKind::JKR);
-
-template <NormalKind N, TangentialKind T, CohesionKind C, RollingKind R>
-using CombinationOf = Combination<typename NormalLawOf<N>::type, typename TangentialLawOf<T>::type,
-                                  typename CohesionLawOf<C>::type, typename RollingLawOf<R>::type>;
-
-/// Calls `f.template operator()<Model>()` with the Combination type for `choice` (after checking the rules)
-/// and returns its result. Instantiates `f` for every compatible combination of the four slots.
-template <NormalKind N, class F>
-decltype(auto) dispatch_normal(const ModelChoice& c, F&& f);
-
-template <class F>
-decltype(auto) dispatch(const ModelChoice& choice, F&& f) {
-    check_compatible(choice);
-    switch (choice.normal) {
-        case NormalKind::LSD: return dispatch_normal<NormalKind::LSD>(choice, f);
-        case NormalKind::HLS: return dispatch_normal<NormalKind::HLS>(choice, f);
-        default: return dispatch_normal<NormalKind::HSD>(choice, f);
-    }
+constexpr std::size_t model_index(const ModelChoice& c) {
+    return ((c.normal.index * TangentialLaws::size + c.tangential.index) * CohesionLaws::size + c.cohesion.index) *
+               RollingLaws::size + c.rolling.index;
 }
 
 namespace detail {
-template <NormalKind N, TangentialKind T, CohesionKind C, class F>
-decltype(auto) dispatch_rolling(const ModelChoice& c, F& f) {
-    switch (c.rolling) {
-        case RollingKind::None: return f.template operator()<CombinationOf<N, T, C, RollingKind::None>>();
-        case RollingKind::A: return f.template operator()<CombinationOf<N, T, C, RollingKind::A>>();
-        default: return f.template operator()<CombinationOf<N, T, C, RollingKind::C>>();
-    }
+template <std::size_t I> using NormalAt = typename LawAt<I / (RollingLaws::size * CohesionLaws::size * TangentialLaws::size), NormalLaws>::type;
+template <std::size_t I> using TangentialAt = typename LawAt<I / (RollingLaws::size * CohesionLaws::size) % TangentialLaws::size, TangentialLaws>::type;
+template <std::size_t I> using CohesionAt = typename LawAt<I / RollingLaws::size % CohesionLaws::size, CohesionLaws>::type;
+template <std::size_t I> using RollingAt = typename LawAt<I % RollingLaws::size, RollingLaws>::type;
+}  // namespace detail
+
+/// The Combination type at position I of the product (normal slowest, rolling fastest).
+template <std::size_t I>
+using ModelAt = Combination<detail::NormalAt<I>, detail::TangentialAt<I>, detail::CohesionAt<I>, detail::RollingAt<I>>;
+
+/// Whether the model at position I obeys the rules (the others are never compiled).
+template <std::size_t I>
+inline constexpr bool model_compatible_v =
+    compatible(detail::NormalAt<I>::info, detail::TangentialAt<I>::info, detail::CohesionAt<I>::info);
+
+namespace detail {
+template <class Model, class R, class F>
+R call_model(F& f) { return f.template operator()<Model>(); }
+template <class R, class F>
+R refuse_model(F&) { throw IncompatibleModel("unreachable: rule check passed an incompatible model"); }
+template <std::size_t I, class R, class F>
+constexpr R (*model_entry())(F&) {
+    if constexpr (model_compatible_v<I>) return &call_model<ModelAt<I>, R, F>;
+    else return &refuse_model<R, F>;
 }
-template <NormalKind N, TangentialKind T, class F>
-decltype(auto) dispatch_cohesion(const ModelChoice& c, F& f) {
-    switch (c.cohesion) {
-        case CohesionKind::None: return dispatch_rolling<N, T, CohesionKind::None>(c, f);
-        case CohesionKind::Constant: return dispatch_rolling<N, T, CohesionKind::Constant>(c, f);
-        case CohesionKind::Linear: return dispatch_rolling<N, T, CohesionKind::Linear>(c, f);
-        default:
-            if constexpr (compatible_v<N, T, CohesionKind::JKR>) return dispatch_rolling<N, T, CohesionKind::JKR>(c, f);
-            else throw IncompatibleModel("unreachable: rule check passed an incompatible model");
-    }
+template <class R, class F, std::size_t... I>
+R dispatch_index(std::size_t index, F& f, std::index_sequence<I...>) {
+    static constexpr R (*table[])(F&) = {model_entry<I, R, F>()...};
+    return table[index](f);
 }
 }  // namespace detail
 
-template <NormalKind N, class F>
-decltype(auto) dispatch_normal(const ModelChoice& c, F&& f) {
-    switch (c.tangential) {
-        case TangentialKind::None: return detail::dispatch_cohesion<N, TangentialKind::None>(c, f);
-        case TangentialKind::Linear: return detail::dispatch_cohesion<N, TangentialKind::Linear>(c, f);
-        case TangentialKind::Coulomb: return detail::dispatch_cohesion<N, TangentialKind::Coulomb>(c, f);
-        default:
-            if constexpr (compatible_v<N, TangentialKind::Mindlin, CohesionKind::None>)
-                return detail::dispatch_cohesion<N, TangentialKind::Mindlin>(c, f);
-            else throw IncompatibleModel("unreachable: rule check passed an incompatible model");
-    }
+/// Calls `f.template operator()<Model>()` with the Combination type for `choice` (after checking the rules)
+/// and returns its result. Instantiates `f` for every compatible combination of the four slots.
+template <class F>
+decltype(auto) dispatch(const ModelChoice& choice, F&& f) {
+    check_compatible(choice);
+    using R = decltype(f.template operator()<ModelAt<0>>());
+    return detail::dispatch_index<R>(model_index(choice), f, std::make_index_sequence<kModelCount>{});
 }
 
 }  // namespace soildem

@@ -24,64 +24,41 @@ ReposeConfig::ReposeConfig() {
 
 namespace {
 
+// The material and contact fields are parameters.cpp's table; the run's own fields are listed here.
+const std::vector<Field<Geometry>> kGeometryFields{{"particle_diameter", &Geometry::particle_diameter},
+                                                   {"size_spread", &Geometry::size_spread},
+                                                   {"cylinder_diameter", &Geometry::cylinder_diameter},
+                                                   {"cylinder_height", &Geometry::cylinder_height},
+                                                   {"base_diameter", &Geometry::base_diameter}};
+const std::vector<Field<Protocol>> kProtocolFields{{"fill_height", &Protocol::fill_height},
+                                                   {"fill_overfill", &Protocol::fill_overfill},
+                                                   {"settle_energy", &Protocol::settle_energy},
+                                                   {"settle_min_time", &Protocol::settle_min_time},
+                                                   {"settle_max_time", &Protocol::settle_max_time},
+                                                   {"lift_speed", &Protocol::lift_speed},
+                                                   {"lift_clearance", &Protocol::lift_clearance},
+                                                   {"lift_max_height", &Protocol::lift_max_height}};
+const std::vector<Field<Numerics>> kNumericsFields{{"dt", &Numerics::dt},
+                                                   {"steps_per_contact", &Numerics::steps_per_contact},
+                                                   {"design_speed", &Numerics::design_speed},
+                                                   {"skin", &Numerics::skin},
+                                                   {"max_overlap_fraction", &Numerics::max_overlap_fraction}};
+
 template <class T>
-struct Field {
-    const char* name;
-    double T::*member;
-    bool omit_zero = false;  ///< written only when non-zero (an effect that is off leaves the stored parameters
-                             ///< of earlier runs unchanged, so `sweep --resume` still recognises them)
-};
-
-const Field<Material> kMaterialFields[] = {
-    {"young", &Material::young}, {"poisson", &Material::poisson}, {"density", &Material::density}};
-const Field<InteractionSpec> kSpecFields[] = {
-    {"restitution", &InteractionSpec::restitution},
-    {"friction_static", &InteractionSpec::friction_static},
-    {"friction_dynamic", &InteractionSpec::friction_dynamic},
-    {"stiffness", &InteractionSpec::stiffness},
-    {"tangential_stiffness_ratio", &InteractionSpec::tangential_stiffness_ratio},
-    {"hls_floor", &InteractionSpec::hls_floor},
-    {"force_fraction", &InteractionSpec::force_fraction},
-    {"stiffness_fraction", &InteractionSpec::stiffness_fraction},
-    {"adhesive_distance", &InteractionSpec::adhesive_distance},
-    {"work_of_adhesion", &InteractionSpec::work_of_adhesion},
-    {"rolling_friction", &InteractionSpec::rolling_friction},
-    {"rolling_damping_ratio", &InteractionSpec::rolling_damping_ratio},
-    {"bridge_surface_tension", &InteractionSpec::bridge_surface_tension, true},
-    {"bridge_contact_angle", &InteractionSpec::bridge_contact_angle, true},
-    {"bridge_volume", &InteractionSpec::bridge_volume, true},
-    {"added_work_of_adhesion", &InteractionSpec::added_work_of_adhesion, true},
-    {"added_force_fraction", &InteractionSpec::added_force_fraction, true},
-    {"added_adhesive_distance", &InteractionSpec::added_adhesive_distance, true}};
-const Field<Geometry> kGeometryFields[] = {{"particle_diameter", &Geometry::particle_diameter},
-                                           {"size_spread", &Geometry::size_spread},
-                                           {"cylinder_diameter", &Geometry::cylinder_diameter},
-                                           {"cylinder_height", &Geometry::cylinder_height},
-                                           {"base_diameter", &Geometry::base_diameter}};
-const Field<Protocol> kProtocolFields[] = {{"fill_height", &Protocol::fill_height},
-                                           {"fill_overfill", &Protocol::fill_overfill},
-                                           {"settle_energy", &Protocol::settle_energy},
-                                           {"settle_min_time", &Protocol::settle_min_time},
-                                           {"settle_max_time", &Protocol::settle_max_time},
-                                           {"lift_speed", &Protocol::lift_speed},
-                                           {"lift_clearance", &Protocol::lift_clearance},
-                                           {"lift_max_height", &Protocol::lift_max_height}};
-const Field<Numerics> kNumericsFields[] = {{"dt", &Numerics::dt},
-                                           {"steps_per_contact", &Numerics::steps_per_contact},
-                                           {"design_speed", &Numerics::design_speed},
-                                           {"skin", &Numerics::skin},
-                                           {"max_overlap_fraction", &Numerics::max_overlap_fraction}};
-
-template <class T, std::size_t N>
-void read_fields(const nlohmann::json& j, T& target, const Field<T> (&fields)[N], const std::string& where) {
+void read_fields(const nlohmann::json& j, T& target, const std::vector<Field<T>>& fields, const std::string& where) {
     if (!j.is_object()) throw InvalidParameter(where + " must be a JSON object");
     for (const auto& [key, value] : j.items()) {
         bool known = false;
         for (const auto& f : fields) {
             if (key != f.name) continue;
             known = true;
-            if (!value.is_number()) throw InvalidParameter(where + "." + key + " must be a number");
-            target.*(f.member) = value.template get<double>();
+            if (f.flag) {
+                if (!value.is_boolean()) throw InvalidParameter(where + "." + key + " must be true or false");
+                target.*(f.flag) = value.template get<bool>();
+            } else {
+                if (!value.is_number()) throw InvalidParameter(where + "." + key + " must be a number");
+                target.*(f.number) = value.template get<double>();
+            }
         }
         if (!known) {
             std::string allowed;
@@ -91,11 +68,16 @@ void read_fields(const nlohmann::json& j, T& target, const Field<T> (&fields)[N]
     }
 }
 
-template <class T, std::size_t N>
-nlohmann::json write_fields(const T& source, const Field<T> (&fields)[N]) {
+template <class T>
+nlohmann::json write_fields(const T& source, const std::vector<Field<T>>& fields) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& f : fields)
-        if (!(f.omit_zero && source.*(f.member) == 0)) j[f.name] = source.*(f.member);
+    for (const auto& f : fields) {
+        if (f.flag) {
+            if (!(f.omit_when_off && !(source.*(f.flag)))) j[f.name] = source.*(f.flag);
+        } else if (!(f.omit_when_off && source.*(f.number) == 0)) {
+            j[f.name] = source.*(f.number);
+        }
+    }
     return j;
 }
 
@@ -105,21 +87,21 @@ ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
     if (!j.is_object()) throw InvalidParameter("configuration must be a JSON object");
     for (const auto& [key, value] : j.items()) {
         if (key == "combo") c.model = parse_combination(value.get<std::string>());
-        else if (key == "rolling") c.model.rolling = parse_rolling(value.get<std::string>());
+        else if (key == "rolling") c.model.rolling = parse_law<Slot::Rolling>(value.get<std::string>());
         else if (key == "seed") {
             if (!value.is_number_integer() || value.get<long long>() < 0)
                 throw InvalidParameter("seed must be a non-negative integer");
             c.seed = value.get<unsigned long>();
-        } else if (key == "particle") read_fields(value, c.particle, kMaterialFields, key);
-        else if (key == "cylinder_wall") read_fields(value, c.cylinder_wall, kMaterialFields, key);
-        else if (key == "base_wall") read_fields(value, c.base_wall, kMaterialFields, key);
-        else if (key == "particle_particle") read_fields(value, c.particle_particle, kSpecFields, key);
-        else if (key == "particle_cylinder") read_fields(value, c.particle_cylinder, kSpecFields, key);
-        else if (key == "particle_base") read_fields(value, c.particle_base, kSpecFields, key);
+        } else if (key == "particle") read_fields(value, c.particle, material_fields(), key);
+        else if (key == "cylinder_wall") read_fields(value, c.cylinder_wall, material_fields(), key);
+        else if (key == "base_wall") read_fields(value, c.base_wall, material_fields(), key);
+        else if (key == "particle_particle") read_fields(value, c.particle_particle, interaction_fields(), key);
+        else if (key == "particle_cylinder") read_fields(value, c.particle_cylinder, interaction_fields(), key);
+        else if (key == "particle_base") read_fields(value, c.particle_base, interaction_fields(), key);
         else if (key == "all_contacts") {  // convenience: the same values for the three interactions
-            read_fields(value, c.particle_particle, kSpecFields, key);
-            read_fields(value, c.particle_cylinder, kSpecFields, key);
-            read_fields(value, c.particle_base, kSpecFields, key);
+            read_fields(value, c.particle_particle, interaction_fields(), key);
+            read_fields(value, c.particle_cylinder, interaction_fields(), key);
+            read_fields(value, c.particle_base, interaction_fields(), key);
         } else if (key == "geometry") read_fields(value, c.geometry, kGeometryFields, key);
         else if (key == "protocol") read_fields(value, c.protocol, kProtocolFields, key);
         else if (key == "numerics") {
@@ -152,15 +134,15 @@ ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
 
 nlohmann::json to_json(const ReposeConfig& c) {
     nlohmann::json j;
-    j["combo"] = to_string(ModelChoice{c.model.normal, c.model.tangential, c.model.cohesion, RollingKind::None});
+    j["combo"] = to_string(ModelChoice{c.model.normal, c.model.tangential, c.model.cohesion, law_id<NoRolling>});
     j["rolling"] = std::string(to_string(c.model.rolling));
     j["seed"] = c.seed;
-    j["particle"] = write_fields(c.particle, kMaterialFields);
-    j["cylinder_wall"] = write_fields(c.cylinder_wall, kMaterialFields);
-    j["base_wall"] = write_fields(c.base_wall, kMaterialFields);
-    j["particle_particle"] = write_fields(c.particle_particle, kSpecFields);
-    j["particle_cylinder"] = write_fields(c.particle_cylinder, kSpecFields);
-    j["particle_base"] = write_fields(c.particle_base, kSpecFields);
+    j["particle"] = write_fields(c.particle, material_fields());
+    j["cylinder_wall"] = write_fields(c.cylinder_wall, material_fields());
+    j["base_wall"] = write_fields(c.base_wall, material_fields());
+    j["particle_particle"] = write_fields(c.particle_particle, interaction_fields());
+    j["particle_cylinder"] = write_fields(c.particle_cylinder, interaction_fields());
+    j["particle_base"] = write_fields(c.particle_base, interaction_fields());
     j["geometry"] = write_fields(c.geometry, kGeometryFields);
     j["protocol"] = write_fields(c.protocol, kProtocolFields);
     nlohmann::json n = write_fields(c.numerics, kNumericsFields);
@@ -200,12 +182,11 @@ void validate(const ReposeConfig& c) {
             "(1 particle diameter, inf) m");
     require(g.base_diameter > g.cylinder_diameter, "geometry.base_diameter", g.base_diameter, "(cylinder_diameter, inf) m");
     const double r_min = 0.5 * g.particle_diameter * (1 - g.size_spread);  // the smallest size class
-    const bool hertz = c.model.normal == NormalKind::HSD, jkr = c.model.cohesion == CohesionKind::JKR;
     for (const auto& [spec, who] : {std::pair{&c.particle_particle, "particle_particle"},
                                     std::pair{&c.particle_cylinder, "particle_cylinder"},
                                     std::pair{&c.particle_base, "particle_base"}}) {
         validate_bridge_volume(*spec, r_min, who);
-        AddedCohesion::check(*spec, hertz, jkr, who);
+        AddedCohesion::check(*spec, info(c.model.normal), info(c.model.cohesion), who);
     }
     const Protocol& p = c.protocol;
     require(p.fill_height > g.particle_diameter && p.fill_height <= g.cylinder_height, "protocol.fill_height",

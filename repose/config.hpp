@@ -4,6 +4,7 @@
 // A run is fully determined by this struct and the seed.
 #pragma once
 
+#include "contact_laws/parameters.hpp"
 #include "contact_laws/registry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -48,7 +49,7 @@ struct Numerics {
 };
 
 struct ReposeConfig {
-    ModelChoice model{NormalKind::HSD, TangentialKind::Linear, CohesionKind::Linear, RollingKind::None};
+    ModelChoice model{law_id<HertzSpringDashpot>, law_id<LinearSpringCoulomb>, law_id<LinearCohesion>, law_id<NoRolling>};
     Material particle{1.4e6, 0.35, 2650};
     Material cylinder_wall{2.0e11, 0.3, 7800};  ///< steel cylinder (rigid against 1.4 MPa soil)
     Material base_wall{2.0e11, 0.3, 7800};

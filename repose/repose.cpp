@@ -1,6 +1,9 @@
 #include "repose.hpp"
 
+#include "protocol_parts.hpp"
+
 #include <algorithm>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -8,8 +11,14 @@
 
 namespace soildem {
 
-template <class Model>
-ReposeResult run_protocol(const ReposeConfig&, const ProgressFn&, double dt);
+namespace {
+template <int... Part>
+ProtocolFn find_protocol(std::size_t model_index, std::integer_sequence<int, Part...>) {
+    ProtocolFn fn = nullptr;
+    ((fn = fn ? fn : protocol_part<Part>(model_index)), ...);
+    return fn;
+}
+}  // namespace
 
 ReposeResult run_repose(const ReposeConfig& cfg, const ProgressFn& progress) {
     validate(cfg);
@@ -23,7 +32,10 @@ ReposeResult run_repose(const ReposeConfig& cfg, const ProgressFn& progress) {
 #ifdef _OPENMP
     if (cfg.numerics.threads > 0) omp_set_num_threads(cfg.numerics.threads);
 #endif
-    return dispatch(cfg.model, [&]<class Model>() { return run_protocol<Model>(cfg, progress, dt); });
+    check_compatible(cfg.model);
+    const ProtocolFn run = find_protocol(model_index(cfg.model), std::make_integer_sequence<int, SOILDEM_PROTOCOL_PARTS>{});
+    if (!run) throw std::logic_error("no compiled protocol for " + to_string(cfg.model));
+    return run(cfg, progress, dt);
 }
 
 }  // namespace soildem

@@ -26,7 +26,7 @@ double time_step_bound(const ReposeConfig& c) { return shortest_contact_time(c) 
 
 double automatic_time_step(const ReposeConfig& c) {
     double dt = shortest_contact_time(c) / c.numerics.steps_per_contact;
-    if (c.model.normal == NormalKind::HSD)
+    if (info(c.model.normal).hertzian)  // a Hertz contact is an elastic continuum: its Rayleigh time bounds dt
         dt = std::min(dt, 0.2 * rayleigh_time(c.particle, 0.5 * c.geometry.particle_diameter * (1 - c.geometry.size_spread)));
     return dt;
 }

@@ -45,8 +45,8 @@ check "flags override the config" bash -c "'$soildem' collide --config '$tmp/c.j
 check "collide --series" "$soildem" collide --series "$tmp/s.csv"
 check "series CSV" bash -c "head -1 '$tmp/s.csv' | grep -q '^t_s,overlap_m,normal_force_N' && [[ \$(wc -l <'$tmp/s.csv') -gt 100 ]] && [[ ! -e '$tmp/s.csv.tmp' ]]"
 
-check "refuses LSD-mindlin with the rule" refused "Mindlin-Deresiewicz tangential requires the Hertzian" collide --normal LSD --tangential mindlin
-check "refuses HLS-JKR with the rule" refused "JKR cohesion requires the Hertzian" collide --combo HLS-coulomb-JKR
+check "refuses LSD-mindlin with the rule" refused "Mindlin-Deresiewicz (mindlin) tangential requires the Hertzian" collide --normal LSD --tangential mindlin
+check "refuses HLS-JKR with the rule" refused "Johnson-Kendall-Roberts (JKR) cohesion requires the Hertzian" collide --combo HLS-coulomb-JKR
 check "refuses poisson 0.6" refused "poisson" collide --poisson 0.6
 check "refuses young -1" refused "young" collide --young -1
 check "refuses radius 0" refused "radius" collide --radius 0

@@ -1,6 +1,7 @@
 #include "two_body.hpp"
 
 #include "contact_laws/contact_time.hpp"
+#include "contact_laws/parameters.hpp"
 
 #include <cmath>
 #include <stdexcept>

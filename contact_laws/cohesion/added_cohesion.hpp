@@ -7,9 +7,9 @@
 //           bridge_surface_tension > 0 and bridge_volume > 0;
 //   jkr:    "clay cohesion", an extra JKR adhesion (jkr.hpp; Johnson, Kendall & Roberts 1971) with its own
 //           work of adhesion w = added_work_of_adhesion [J/m^2] (0 = off). Like the JKR slot it returns what
-//           JKR adds on top of the Hertz force, so it needs a Hertzian normal law (the rule of jkr.hpp), and it
-//           is refused when the combination's cohesion is already JKR (raise work_of_adhesion instead: two
-//           JKR terms on one contact are not JKR with the summed w).
+//           JKR adds on top of the Hertz force, so it carries JKR's traits: it needs a Hertzian normal law, and
+//           it is refused when the combination's cohesion also replaces the elastic force (raise that law's
+//           strength instead: two JKR terms on one contact are not JKR with the summed w).
 //   bond:   "cementation", a constant attraction F_bond = f_b g min(m1, m2) while the gap < delta_b
 //           (constant_cohesion.hpp) with its own added_force_fraction f_b and added_adhesive_distance delta_b;
 //           allowed with every normal law.
@@ -31,6 +31,11 @@
 namespace soildem {
 
 struct AddedCohesion {
+    static constexpr LawInfo info{.slot = Slot::Added, .name = "added", .description = "added cohesion (liquid bridge, "
+        "added JKR, added constant attraction) on top of the combination's own",
+        .source = "Willett et al. 2000; Lian et al. 1993; Johnson, Kendall & Roberts 1971",
+        .parameters = "bridge_surface_tension bridge_contact_angle bridge_volume added_work_of_adhesion "
+                      "added_force_fraction added_adhesive_distance"};
     struct Params {
         bool on = false;       ///< anything is added
         bool jkr_on = false;   ///< the added JKR is on
@@ -45,21 +50,24 @@ struct AddedCohesion {
         JohnsonKendallRoberts::History jkr;
     };
 
-    /// Throws InvalidParameter naming `who`.added_work_of_adhesion and the rule when an added JKR is not allowed:
-    /// `hertz_normal`: the combination's normal law is Hertzian (HSD); `jkr_cohesion`: its cohesion is JKR.
-    static void check(const InteractionSpec& spec, bool hertz_normal, bool jkr_cohesion, const std::string& who = "") {
+    /// Throws InvalidParameter naming `who`.added_work_of_adhesion and the rule when an added JKR is not allowed
+    /// with the combination's normal and cohesion laws (JKR's traits decide, as for the cohesion slot).
+    static void check(const InteractionSpec& spec, const LawInfo& normal, const LawInfo& cohesion,
+                      const std::string& who = "") {
         const double w = spec.added_work_of_adhesion;
         if (!(w > 0)) return;
         const std::string field = (who.empty() ? "" : who + ".") + "added_work_of_adhesion = " + format_value(w);
-        if (!hertz_normal) throw InvalidParameter(field + " refused with a non-Hertzian normal law: " + kJkrRequiresHertzRule);
-        if (jkr_cohesion)
-            throw InvalidParameter(field + " refused: the combination's cohesion is already JKR; raise work_of_adhesion "
-                                           "instead");
+        if (breaks_hertz_rule(normal, JohnsonKendallRoberts::info))
+            throw InvalidParameter(field + " refused with the " + normal.name + " normal law: " +
+                                   hertz_rule_text(JohnsonKendallRoberts::info));
+        if (cohesion.replaces_elastic)
+            throw InvalidParameter(field + " refused: the combination's cohesion " + cohesion.name +
+                                   " already replaces the elastic force; raise " + cohesion.strength + " instead");
     }
 
-    static Params make(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& spec, bool hertz_normal,
-                       bool jkr_cohesion) {
-        check(spec, hertz_normal, jkr_cohesion);
+    static Params make(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& spec, const LawInfo& normal,
+                       const LawInfo& cohesion) {
+        check(spec, normal, cohesion);
         Params p;
         p.bridge = LiquidBridge::make(m, g, spec);
         const double w = spec.added_work_of_adhesion;

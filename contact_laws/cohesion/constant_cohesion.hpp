@@ -9,13 +9,16 @@
 // History: none.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
 namespace soildem {
 
 struct ConstantCohesion {
-    static constexpr const char* name = "constant";
+    static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "constant", .description = "constant force",
+        .source = "Rocky DEM technical manual", .parameters = "force_fraction adhesive_distance",
+        .strength = "force_fraction", .table2 = true};
     struct Params {
         double force = 0;     ///< F_a [N]
         double distance = 0;  ///< delta_a [m]

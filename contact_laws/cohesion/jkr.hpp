@@ -12,11 +12,12 @@
 //   retreat:  the neck survives into negative overlap down to s_f = -(3/4)(pi^2 w^2 R* / E*^2)^(1/3)
 //             (F = -(5/9) F_c there), then breaks.
 // Pairing: JKR replaces the Hertz elastic force of HSD, so this law returns F_JKR - K_hz max(s,0)^(3/2) and
-//   the HSD law adds the Hertz part and its damping. Only valid with HSD (compatibility rule).
+//   the HSD law adds the Hertz part and its damping. Only valid with a Hertzian normal law (its traits).
 // Friction: the cap becomes mu (F_total + 2 F_c) (Thornton & Yin 1991), positive through the neck.
 // History: whether the neck exists, and sqrt(a) from the last step (Newton's start).
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
@@ -24,12 +25,11 @@
 
 namespace soildem {
 
-/// The compatibility rule of JKR, quoted by the registry and by the added JKR of added_cohesion.hpp.
-inline constexpr const char* kJkrRequiresHertzRule =
-    "JKR cohesion requires the Hertzian normal model (HSD): JKR replaces the Hertz elastic force (seed Table 2)";
-
 struct JohnsonKendallRoberts {
-    static constexpr const char* name = "JKR";
+    static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "JKR", .description = "Johnson-Kendall-Roberts",
+        .source = "Johnson, Kendall & Roberts 1971", .parameters = "work_of_adhesion", .strength = "work_of_adhesion",
+        .table1 = "3.3", .table2 = true, .needs_hertzian_normal = true, .replaces_elastic = true,
+        .why = "JKR replaces the Hertz elastic force"};
     struct Params {
         double young_eff = 0;     ///< E* [Pa]
         double radius_eff = 0;    ///< R* [m]

@@ -9,13 +9,16 @@
 // History: none.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
 namespace soildem {
 
 struct LinearCohesion {
-    static constexpr const char* name = "linear";
+    static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "linear", .description = "linear cohesion",
+        .source = "Rocky DEM technical manual (reconstructed)", .parameters = "stiffness_fraction adhesive_distance stiffness",
+        .strength = "stiffness_fraction", .table1 = "3.1", .table2 = true};
     struct Params {
         double stiffness = 0;  ///< k_a K_lin [N/m]
         double distance = 0;   ///< delta_a [m]

@@ -13,6 +13,7 @@
 // History: none.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
@@ -21,7 +22,9 @@
 namespace soildem {
 
 struct HertzSpringDashpot {
-    static constexpr const char* name = "HSD";
+    static constexpr LawInfo info{.slot = Slot::Normal, .name = "HSD", .description = "Hertzian spring-dashpot",
+        .source = "Hertz 1882; Tsuji et al. 1992 (damping form)", .parameters = "restitution", .table1 = "1.3",
+        .table2 = true, .hertzian = true};
     struct Params {
         double k_hertz = 0;  ///< K_hz [N/m^1.5]
         double damping = 0;  ///< alpha sqrt(m* K_hz) [N s / m^1.25]
@@ -38,6 +41,12 @@ struct HertzSpringDashpot {
         p.k_hertz = 4.0 / 3.0 * mat.young_eff * std::sqrt(g.radius_eff);
         p.damping = damping_coefficient(spec.restitution) * std::sqrt(g.mass_eff * p.k_hertz);
         return p;
+    }
+
+    /// Duration of one elastic collision at impact speed v [s] (Johnson 1985), for choosing time steps:
+    /// t_c = 2.868266 (m*^2 / (R* E*^2 v))^(1/5).
+    static double contact_time(const PairMaterial& m, const PairGeometry& g, const InteractionSpec&, double speed) {
+        return 2.868266 * std::pow(g.mass_eff * g.mass_eff / (g.radius_eff * m.young_eff * m.young_eff * speed), 0.2);
     }
 
     static NormalForce force(const Params& p, History&, const Kinematics& k) {

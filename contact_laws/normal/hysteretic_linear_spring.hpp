@@ -11,6 +11,7 @@
 // History: previous force and overlap; reset when the overlap is lost (s <= 0).
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
@@ -19,7 +20,8 @@
 namespace soildem {
 
 struct HystereticLinearSpring {
-    static constexpr const char* name = "HLS";
+    static constexpr LawInfo info{.slot = Slot::Normal, .name = "HLS", .description = "hysteretic linear spring (Walton-Braun)",
+        .source = "Walton & Braun 1986", .parameters = "stiffness restitution hls_floor", .table1 = "1.2", .table2 = true};
     struct Params {
         double k_load = 0;    ///< K1 [N/m]
         double k_unload = 0;  ///< K2 [N/m]
@@ -36,6 +38,13 @@ struct HystereticLinearSpring {
         p.k_unload = p.k_load / (spec.restitution * spec.restitution);
         p.floor = spec.hls_floor;
         return p;
+    }
+
+    /// Half an oscillation on the stiffer unloading branch, pi sqrt(m*/K2) [s], for choosing time steps.
+    static double contact_time(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& spec, double) {
+        double k = linear_stiffness(m, g, spec);
+        k /= spec.restitution * spec.restitution;
+        return M_PI * std::sqrt(g.mass_eff / k);
     }
 
     static NormalForce force(const Params& p, History& h, const Kinematics& k) {

@@ -15,13 +15,16 @@
 // History: none.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
 namespace soildem {
 
 struct LinearSpringDashpot {
-    static constexpr const char* name = "LSD";
+    static constexpr LawInfo info{.slot = Slot::Normal, .name = "LSD", .description = "linear spring-dashpot",
+        .source = "Cundall & Strack 1979; Schwager & Poeschel 2007 (clip)", .parameters = "stiffness restitution lsd_clip_tension",
+        .table1 = "1.1", .table2 = true};
     struct Params {
         double stiffness = 0;  ///< K [N/m]
         double damping = 0;    ///< C [N s/m]
@@ -38,6 +41,11 @@ struct LinearSpringDashpot {
         p.clip = spec.lsd_clip_tension;
         p.damping = 2 * damping_ratio(spec.restitution, p.clip) * std::sqrt(g.mass_eff * p.stiffness);
         return p;
+    }
+
+    /// Duration of one undamped collision, pi sqrt(m*/K) [s], for choosing time steps (any speed).
+    static double contact_time(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& spec, double) {
+        return M_PI * std::sqrt(g.mass_eff / linear_stiffness(m, g, spec));
     }
 
     static NormalForce force(const Params& p, History&, const Kinematics& k) {

@@ -9,13 +9,15 @@
 // History: none.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
 namespace soildem {
 
 struct ConstantMomentRolling {
-    static constexpr const char* name = "A";
+    static constexpr LawInfo info{.slot = Slot::Rolling, .name = "A", .description = "type A constant moment",
+        .source = "Zhou et al. 1999; Ai et al. 2011 (model A)", .parameters = "rolling_friction"};
     struct Params {
         double mu_radius = 0;  ///< mu_r R_r [m]
         double inertia = 0;    ///< I_r [kg m^2]

@@ -12,6 +12,7 @@
 // Ai et al. used 0.3). Parameters: mu_r, eta_r. History: the spring moment; reset when the contact ends.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../tangential/tangent_plane.hpp"
 #include "../material.hpp"
 
@@ -20,7 +21,8 @@
 namespace soildem {
 
 struct ElasticPlasticRolling {
-    static constexpr const char* name = "C";
+    static constexpr LawInfo info{.slot = Slot::Rolling, .name = "C", .description = "type C elastic-plastic spring",
+        .source = "Ai, Chen, Rotter & Ooi 2011 (model C)", .parameters = "rolling_friction rolling_damping_ratio"};
     struct Params {
         double mu = 0;       ///< mu_r
         double radius = 0;   ///< R_r [m]

@@ -8,13 +8,16 @@
 // otherwise mu_d (it slides). Parameters: mu_s, mu_d. History: none.
 #pragma once
 
+#include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 
 namespace soildem {
 
 struct CoulombLimit {
-    static constexpr const char* name = "coulomb";
+    static constexpr LawInfo info{.slot = Slot::Tangential, .name = "coulomb", .description = "Coulomb limit",
+        .source = "Rocky DEM technical manual (reconstructed)", .parameters = "friction_static friction_dynamic",
+        .table1 = "2.2", .table2 = true};
     struct Params {
         double mu_static = 0, mu_dynamic = 0;
         double mass_tangential = 0;  ///< m_t [kg]

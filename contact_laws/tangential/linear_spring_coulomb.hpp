@@ -14,13 +14,16 @@
 // History: the spring force vector, the last K_t and whether the contact slid; reset when the contact ends.
 #pragma once
 
+#include "../law_info.hpp"
 #include "tangent_plane.hpp"
 #include "../material.hpp"
 
 namespace soildem {
 
 struct LinearSpringCoulomb {
-    static constexpr const char* name = "linear";
+    static constexpr LawInfo info{.slot = Slot::Tangential, .name = "linear", .description = "linear spring Coulomb limit",
+        .source = "Cundall & Strack 1979", .parameters = "friction_static friction_dynamic tangential_stiffness_ratio",
+        .table1 = "2.1", .table2 = true};
     struct Params {
         double ratio = 1;     ///< r_K
         double mu_static = 0, mu_dynamic = 0;

@@ -24,6 +24,7 @@
 // Parameters: G*, E* [Pa] (mixed), m* [kg], mu_s, mu_d, eps.
 #pragma once
 
+#include "../law_info.hpp"
 #include "tangent_plane.hpp"
 #include "../material.hpp"
 
@@ -32,7 +33,10 @@
 namespace soildem {
 
 struct MindlinDeresiewicz {
-    static constexpr const char* name = "mindlin";
+    static constexpr LawInfo info{.slot = Slot::Tangential, .name = "mindlin", .description = "Mindlin-Deresiewicz",
+        .source = "Mindlin & Deresiewicz 1953; Thornton 1991; Thornton et al. 2011",
+        .parameters = "friction_static friction_dynamic restitution", .table1 = "2.3", .table2 = true,
+        .needs_hertzian_normal = true, .why = "its slip limit and stiffness follow the Hertz contact radius"};
     struct Params {
         double shear_to_young = 0;  ///< 4 G*/E*  (k_t0 = this * k_n)
         double mu_static = 0, mu_dynamic = 0;

@@ -38,7 +38,7 @@ void set_friction(ReposeConfig& c, double mu) {
     }
 }
 
-void set_rolling(ReposeConfig& c, RollingKind kind, double mu_r) {
+void set_rolling(ReposeConfig& c, RollingId kind, double mu_r) {
     c.model.rolling = kind;
     for (InteractionSpec* s : {&c.particle_particle, &c.particle_cylinder, &c.particle_base}) s->rolling_friction = mu_r;
 }
@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(frictionless_heap_spreads_flat_frictional_one_stands) {
     const ReposeResult a = run_repose(flat);
     ReposeConfig rough = reduced("HSD-linear-constant");
     set_friction(rough, 0.75);
-    set_rolling(rough, RollingKind::C, 0.3);
+    set_rolling(rough, law_id<ElasticPlasticRolling>, 0.3);
     rough.particle_particle.force_fraction = 0;
     const ReposeResult b = run_repose(rough);
     BOOST_TEST_MESSAGE("frictionless H = " << a.heap.height * 1e3 << " mm (" << a.heap.angle_height_deg
@@ -121,7 +121,7 @@ BOOST_AUTO_TEST_CASE(more_friction_never_lowers_the_angle) {
         for (unsigned long seed : {1ul, 2ul}) {
             ReposeConfig c = reduced("HSD-linear-constant", seed);
             set_friction(c, mu);
-            set_rolling(c, RollingKind::C, 0.1);
+            set_rolling(c, law_id<ElasticPlasticRolling>, 0.1);
             c.particle_particle.force_fraction = 0;
             sum += run_repose(c).heap.angle_height_deg;
         }
@@ -169,14 +169,15 @@ BOOST_AUTO_TEST_CASE(bad_configuration_is_refused_naming_the_field) {
     BOOST_TEST(refused({{"protocol", {{"fill_height", 0.2}}}}, "protocol.fill_height"));
     BOOST_TEST(refused({{"geometry", {{"base_diameter", 0.01}}}}, "geometry.base_diameter"));
     BOOST_TEST(refused({{"protocol", {{"lift_sped", 0.1}}}}, "protocol.lift_sped"));
-    BOOST_TEST(refused({{"combo", "LSD-mindlin-linear"}}, "Mindlin-Deresiewicz tangential requires"));
-    BOOST_TEST(refused({{"combo", "HLS-coulomb-JKR"}}, "JKR cohesion requires"));
+    // the refusals quote the one rule text, derived from the laws' traits
+    BOOST_TEST(refused({{"combo", "LSD-mindlin-linear"}}, hertz_rule_text(MindlinDeresiewicz::info)));
+    BOOST_TEST(refused({{"combo", "HLS-coulomb-JKR"}}, hertz_rule_text(JohnsonKendallRoberts::info)));
     // added cohesion: ranges, the liquid below a particle's volume, the added JKR's rule
     BOOST_TEST(refused({{"particle_particle", {{"bridge_contact_angle", 2.0}}}}, "particle_particle.bridge_contact_angle"));
     BOOST_TEST(refused({{"particle_particle", {{"bridge_surface_tension", 0.072}, {"bridge_volume", 1e-6}}}},
                        "particle_particle.bridge_volume"));
     BOOST_TEST(refused({{"combo", "LSD-coulomb-linear"}, {"particle_base", {{"added_work_of_adhesion", 0.1}}}},
-                       "JKR cohesion requires"));
+                       hertz_rule_text(JohnsonKendallRoberts::info)));
     BOOST_TEST(refused({{"combo", "HSD-coulomb-JKR"}, {"particle_particle", {{"added_work_of_adhesion", 0.1}}}},
                        "particle_particle.added_work_of_adhesion"));
     // a time step above the stable bound is refused before anything runs
@@ -218,7 +219,7 @@ BOOST_AUTO_TEST_CASE(contact_histories_survive_neighbour_list_rebuilds) {
     // and their histories must not depend on it. A lost or misplaced tangential spring at a rebuild would
     // change the trajectory, so runs with a thin and a thick skin must agree bit for bit.
     ReposeConfig thin = reduced("HSD-mindlin-linear", 3);
-    thin.model.rolling = RollingKind::C;
+    thin.model.rolling = law_id<ElasticPlasticRolling>;
     thin.particle_particle.rolling_friction = 0.2;
     thin.numerics.skin = 0.1e-3;
     ReposeConfig thick = thin;

@@ -17,21 +17,14 @@
 
 namespace soildem {
 
-std::pair<std::string, std::vector<double>> calibration_grid(CohesionKind c) {
-    switch (c) {
-        case CohesionKind::Constant: return {"force_fraction", {0, 1, 2, 4, 8}};
-        case CohesionKind::Linear: return {"stiffness_fraction", {0, 0.002, 0.005, 0.01, 0.02}};
-        case CohesionKind::JKR: return {"work_of_adhesion", {0.1, 0.5, 1.5, 4, 9.5}};
-        default: return {"", {}};
-    }
+std::pair<std::string, std::vector<double>> calibration_grid(CohesionId c) {
+    const char* strength = info(c).strength;  // the law's strength field and that field's grid
+    if (!*strength) return {"", {}};
+    return {strength, find_interaction_field(strength)->grid};
 }
 
 namespace {
-double& field(InteractionSpec& s, const std::string& name) {
-    if (name == "force_fraction") return s.force_fraction;
-    if (name == "stiffness_fraction") return s.stiffness_fraction;
-    return s.work_of_adhesion;
-}
+double& field(InteractionSpec& s, const std::string& name) { return s.*(find_interaction_field(name)->number); }
 }  // namespace
 
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,

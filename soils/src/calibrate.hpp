@@ -24,7 +24,7 @@ struct CalibrationEntry {
 };
 
 /// The cohesion parameter of a combination and its grid (physical range).
-std::pair<std::string, std::vector<double>> calibration_grid(CohesionKind);
+std::pair<std::string, std::vector<double>> calibration_grid(CohesionId);
 
 /// Runs the grid for every combination (one seed, `jobs` at a time).
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,

@@ -20,7 +20,7 @@ std::string needs_covariate(const std::vector<Condition>& rows, const char* name
 std::string always(const ReposeConfig&, const std::vector<Condition>&) { return ""; }
 
 void rolling_resistance(ReposeConfig& c, const Condition&, double s) {
-    if (c.model.rolling == RollingKind::None) c.model.rolling = RollingKind::C;
+    if (info(c.model.rolling).is_none) c.model.rolling = law_id<ElasticPlasticRolling>;
     for (InteractionSpec* x : {&c.particle_particle, &c.particle_cylinder, &c.particle_base}) x->rolling_friction = s;
 }
 
@@ -34,12 +34,13 @@ void capillary_cohesion(ReposeConfig& c, const Condition& row, double k) {
 }
 
 std::string clay_refusal(const ReposeConfig& base, const std::vector<Condition>& rows) {
-    if (base.model.normal != NormalKind::HSD) return "JKR adhesion needs a Hertzian normal law (rule: JKR only with HSD)";
+    if (breaks_hertz_rule(info(base.model.normal), JohnsonKendallRoberts::info))
+        return "an added JKR adhesion is refused: " + hertz_rule_text(JohnsonKendallRoberts::info);
     return needs_covariate(rows, "clay_pct");
 }
 void clay_cohesion(ReposeConfig& c, const Condition& row, double w_ref) {
     const double w = w_ref * (row.covariate("clay_pct", 0) / 30) * (row.moisture_pct / 20);
-    if (c.model.cohesion == CohesionKind::JKR) c.particle_particle.work_of_adhesion += w;  // one JKR law, more adhesion
+    if (c.model.cohesion == law_id<JohnsonKendallRoberts>) c.particle_particle.work_of_adhesion += w;  // one JKR law, more adhesion
     else c.particle_particle.added_work_of_adhesion = w;
 }
 

@@ -52,7 +52,7 @@ namespace {
 ReposeConfig config_for(const ReposeConfig& base, const SweepRun& run) {
     ReposeConfig c = base;
     c.model = run.model;
-    if (run.model.rolling == RollingKind::None) c.model.rolling = base.model.rolling;  // the scenario's rolling law
+    if (info(run.model.rolling).is_none) c.model.rolling = base.model.rolling;  // the scenario's rolling law
     c.seed = run.seed;
     c.numerics.threads = 1;
     c.numerics.progress = false;

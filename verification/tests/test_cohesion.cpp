@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(constant_cohesion_curve_and_work) {
               "constant cohesion: work to separate F_a delta_a");
     // Composed with LSD in contact: F = K s - F_a (s_dot = 0).
     spec.stiffness = 2e3;
-    using Model = CombinationOf<NormalKind::LSD, TangentialKind::None, CohesionKind::Constant, RollingKind::None>;
+    using Model = Combination<LinearSpringDashpot, NoFriction, ConstantCohesion, NoRolling>;
     const auto mp = Model::make(kMix, kGeom, spec);
     Model::History mh{};
     check_rel(Model::force(mp, mh, at(10e-6)).normal, 2e3 * 10e-6 - fa, 1e-12, "LSD + constant cohesion in contact: K s - F_a");
@@ -89,14 +89,14 @@ BOOST_AUTO_TEST_CASE(linear_cohesion_curve_and_work) {
 BOOST_AUTO_TEST_CASE(cohesion_is_conservative_in_an_elastic_impact) {
     // LSD eps = 1 plus constant or linear cohesion: the adhesive force depends on s only, so the approach gains
     // what the separation costs; restitution 1 within 0.2 % (the step of the constant force is crossed mid-step).
-    for (const auto kind : {CohesionKind::Constant, CohesionKind::Linear}) {
+    for (const auto kind : {law_id<ConstantCohesion>, law_id<LinearCohesion>}) {
         InteractionSpec spec;
         spec.restitution = 1.0;
         spec.stiffness = 2e3;
         spec.force_fraction = 2.0;
         spec.stiffness_fraction = 0.1;
         spec.adhesive_distance = 20e-6;
-        const auto r = run_two_body(collision_setup(choice(NormalKind::LSD, TangentialKind::None, kind), spec, kGrain,
+        const auto r = run_two_body(collision_setup(choice(law_id<LinearSpringDashpot>, law_id<NoFriction>, kind), spec, kGrain,
                                                     kGrain, 0.2, 0, 0));
         check_rel(r.restitution, 1.0, 0.002, std::string("elastic impact with ") + std::string(to_string(kind)) + " cohesion");
     }
@@ -104,7 +104,7 @@ BOOST_AUTO_TEST_CASE(cohesion_is_conservative_in_an_elastic_impact) {
 
 namespace {
 constexpr double kWork = 0.05;  // work of adhesion w [J/m^2]
-using JkrModel = CombinationOf<NormalKind::HSD, TangentialKind::None, CohesionKind::JKR, RollingKind::None>;
+using JkrModel = Combination<HertzSpringDashpot, NoFriction, JohnsonKendallRoberts, NoRolling>;
 InteractionSpec jkr_spec() {
     InteractionSpec s;
     s.restitution = 1.0;
@@ -179,7 +179,7 @@ BOOST_AUTO_TEST_CASE(jkr_sticking_velocity) {
     // the two expressions of V_s agree: sqrt(2 W / m*)
     check_rel(vs, std::sqrt(2 * cf::jkr_energy_loss(kWork, r_cf, e_cf) / m_cf), 1e-4, "V_s = sqrt(2W/m*) consistency");
     BOOST_TEST_MESSAGE("V_s = " << vs << " m/s");
-    const ModelChoice jkr = choice(NormalKind::HSD, TangentialKind::None, CohesionKind::JKR);
+    const ModelChoice jkr = choice(law_id<HertzSpringDashpot>, law_id<NoFriction>, law_id<JohnsonKendallRoberts>);
     {
         const auto r = run_two_body(collision_setup(jkr, jkr_spec(), kGrain, kGrain, 0.7 * vs, 0, 0));
         BOOST_TEST_MESSAGE("0.7 V_s: stuck = " << r.stuck << ", restitution " << r.restitution);

@@ -34,7 +34,7 @@ Expected pair_of(const Body& a, const std::optional<Body>& b) {
 BOOST_AUTO_TEST_CASE(chung_ooi_test1_glass_spheres) {
     // Two glass spheres at +-10 m/s: the driver moves body 1 at 20 m/s against body 2 at rest (same relative motion).
     const Body g = glass();
-    const auto setup = collision_setup(choice(NormalKind::HSD), elastic(), g, g, 20.0, 0, 0);
+    const auto setup = collision_setup(choice(law_id<HertzSpringDashpot>), elastic(), g, g, 20.0, 0, 0);
     const auto r = run_two_body(setup);
     const Expected p = pair_of(g, g);
     const double v = 20.0;
@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(contact_time_scales_as_v_to_minus_one_fifth) {
         const Expected p = pair_of(g, other);
         std::vector<double> tc;
         for (double v : speeds) {
-            const auto r = run_two_body(collision_setup(choice(NormalKind::HSD), elastic(), g, other, v, 0, 0));
+            const auto r = run_two_body(collision_setup(choice(law_id<HertzSpringDashpot>), elastic(), g, other, v, 0, 0));
             check_rel(r.contact_time, cf::hertz_contact_time(p.m, p.r, p.e, v), 0.01,
                       std::string(wall ? "sphere-wall" : "sphere-sphere") + " t_c at v = " + std::to_string(v));
             check_rel(r.max_overlap, cf::hertz_max_overlap(p.m, p.r, p.e, v), 0.01,

@@ -147,7 +147,7 @@ BOOST_AUTO_TEST_CASE(bridge_ruptures_at_lian_distance) {
 }
 
 BOOST_AUTO_TEST_CASE(elastic_impact_loses_the_rupture_work) {
-    const ModelChoice model = choice(NormalKind::HSD);
+    const ModelChoice model = choice(law_id<HertzSpringDashpot>);
     const double w = cf::liquid_bridge_work(kRadius, kGamma, 0, kVolume);
     const double v_cap = cf::bridge_capture_speed(w, kMassEff);
     BOOST_TEST_MESSAGE("rupture work W = " << w << " J, capture speed " << v_cap << " m/s");
@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(elastic_impact_loses_the_rupture_work) {
 }
 
 BOOST_AUTO_TEST_CASE(bridge_is_not_a_solid_contact) {
-    using Model = CombinationOf<NormalKind::HSD, TangentialKind::Linear, CohesionKind::None, RollingKind::None>;
+    using Model = Combination<HertzSpringDashpot, LinearSpringCoulomb, NoCohesion, NoRolling>;
     InteractionSpec spec = bridge_spec();
     spec.friction_static = spec.friction_dynamic = 0.3;
     const auto p = Model::make(kMix, kGeom, spec);
@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(added_jkr_on_hsd) {
     const double e_cf = cf::effective_modulus(1.4e6, 0.35, 1.4e6, 0.35), r_cf = kGrain.radius / 2;
     const double fc = cf::jkr_pull_off(kWork, r_cf), sf = cf::jkr_separation_overlap(kWork, r_cf, e_cf);
     {
-        using Model = CombinationOf<NormalKind::HSD, TangentialKind::None, CohesionKind::None, RollingKind::None>;
+        using Model = Combination<HertzSpringDashpot, NoFriction, NoCohesion, NoRolling>;
         InteractionSpec spec;
         spec.restitution = 1.0;
         spec.added_work_of_adhesion = kWork;
@@ -258,8 +258,8 @@ BOOST_AUTO_TEST_CASE(added_jkr_on_hsd) {
     }
     {
         // HSD-linear-linear with k_a = 0, delta_a = 0 adds nothing of its own: + added JKR = HSD-linear-JKR exactly
-        using Added = CombinationOf<NormalKind::HSD, TangentialKind::Linear, CohesionKind::Linear, RollingKind::None>;
-        using Jkr = CombinationOf<NormalKind::HSD, TangentialKind::Linear, CohesionKind::JKR, RollingKind::None>;
+        using Added = Combination<HertzSpringDashpot, LinearSpringCoulomb, LinearCohesion, NoRolling>;
+        using Jkr = Combination<HertzSpringDashpot, LinearSpringCoulomb, JohnsonKendallRoberts, NoRolling>;
         InteractionSpec a, j;
         a.restitution = j.restitution = 0.5;  // with damping
         a.stiffness_fraction = 0;
@@ -293,8 +293,8 @@ BOOST_AUTO_TEST_CASE(added_jkr_on_hsd) {
 }
 
 BOOST_AUTO_TEST_CASE(added_bond_is_constant_cohesion) {
-    using Added = CombinationOf<NormalKind::LSD, TangentialKind::Coulomb, CohesionKind::None, RollingKind::None>;
-    using Constant = CombinationOf<NormalKind::LSD, TangentialKind::Coulomb, CohesionKind::Constant, RollingKind::None>;
+    using Added = Combination<LinearSpringDashpot, CoulombLimit, NoCohesion, NoRolling>;
+    using Constant = Combination<LinearSpringDashpot, CoulombLimit, ConstantCohesion, NoRolling>;
     const double fb = 3.0, db = 2.5e-4;
     InteractionSpec a, c;
     a.added_force_fraction = c.force_fraction = fb;
@@ -339,25 +339,25 @@ BOOST_AUTO_TEST_CASE(added_jkr_refused_without_hertz_or_on_jkr) {
         }
         return "";
     };
-    using Lsd = CombinationOf<NormalKind::LSD, TangentialKind::Linear, CohesionKind::Linear, RollingKind::None>;
-    using Hls = CombinationOf<NormalKind::HLS, TangentialKind::Coulomb, CohesionKind::Constant, RollingKind::None>;
-    using Jkr = CombinationOf<NormalKind::HSD, TangentialKind::Mindlin, CohesionKind::JKR, RollingKind::None>;
+    using Lsd = Combination<LinearSpringDashpot, LinearSpringCoulomb, LinearCohesion, NoRolling>;
+    using Hls = Combination<HystereticLinearSpring, CoulombLimit, ConstantCohesion, NoRolling>;
+    using Jkr = Combination<HertzSpringDashpot, MindlinDeresiewicz, JohnsonKendallRoberts, NoRolling>;
     for (const std::string& m : {message(std::type_identity<Lsd>{}), message(std::type_identity<Hls>{})}) {
         BOOST_TEST(m.find("added_work_of_adhesion") != std::string::npos);
-        BOOST_TEST(m.find(kJkrRequiresHertzRule) != std::string::npos);
+        BOOST_TEST(m.find(hertz_rule_text(JohnsonKendallRoberts::info)) != std::string::npos);
     }
     // the rule quoted is the registry's own
-    BOOST_TEST(broken_rule(choice(NormalKind::LSD, TangentialKind::None, CohesionKind::JKR)).value_or("") ==
-               std::string(kJkrRequiresHertzRule));
+    BOOST_TEST(broken_rule(choice(law_id<LinearSpringDashpot>, law_id<NoFriction>, law_id<JohnsonKendallRoberts>)).value_or("") ==
+               std::string(hertz_rule_text(JohnsonKendallRoberts::info)));
     const std::string on_jkr = message(std::type_identity<Jkr>{});
-    BOOST_TEST(on_jkr.find("already JKR") != std::string::npos);
+    BOOST_TEST(on_jkr.find("already replaces the elastic force") != std::string::npos);
     BOOST_TEST(on_jkr.find("raise work_of_adhesion") != std::string::npos);
     // through the two-body driver too, and the parameter ranges
-    BOOST_CHECK_THROW(run_two_body(collision_setup(choice(NormalKind::LSD), spec, kGrain, kGrain, 0.2, 0, 0)),
+    BOOST_CHECK_THROW(run_two_body(collision_setup(choice(law_id<LinearSpringDashpot>), spec, kGrain, kGrain, 0.2, 0, 0)),
                       InvalidParameter);
     auto refused = [](const InteractionSpec& s, const std::string& field) {
         try {
-            run_two_body(collision_setup(choice(NormalKind::HSD), s, kGrain, kGrain, 0.2, 0, 0));
+            run_two_body(collision_setup(choice(law_id<HertzSpringDashpot>), s, kGrain, kGrain, 0.2, 0, 0));
         } catch (const InvalidParameter& e) {
             BOOST_TEST_MESSAGE("refused: " << e.what());
             return std::string(e.what()).find(field) != std::string::npos;

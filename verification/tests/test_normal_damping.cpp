@@ -30,7 +30,7 @@ BOOST_AUTO_TEST_CASE(lsd_default_rule_tension_allowed) {
         InteractionSpec spec;
         spec.restitution = eps;
         spec.stiffness = kStiffness;
-        const auto r = run_two_body(collision_setup(choice(NormalKind::LSD), spec, b, std::nullopt, 0.5, 0, 0));
+        const auto r = run_two_body(collision_setup(choice(law_id<LinearSpringDashpot>), spec, b, std::nullopt, 0.5, 0, 0));
         const double zeta = cf::lsd_damping_ratio(eps);
         check_rel(cf::lsd_restitution(zeta), eps, 1e-12, label("closed form self-check eps(zeta(eps))", eps));
         check_rel(r.restitution, eps, 0.005, label("LSD default: restitution", eps));
@@ -53,7 +53,7 @@ BOOST_AUTO_TEST_CASE(lsd_clip_rule_no_tension) {
         spec.restitution = eps;
         spec.stiffness = kStiffness;
         spec.lsd_clip_tension = true;
-        const auto r = run_two_body(collision_setup(choice(NormalKind::LSD), spec, b, std::nullopt, 0.5, 0, 0));
+        const auto r = run_two_body(collision_setup(choice(law_id<LinearSpringDashpot>), spec, b, std::nullopt, 0.5, 0, 0));
         const double zeta = cf::lsd_clipped_damping_ratio(eps);
         check_rel(r.restitution, eps, 0.005, label("LSD clip: restitution = requested", eps));
         check_rel(r.contact_time, cf::lsd_clipped_contact_time(b.mass(), kStiffness, zeta), 0.005,
@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(hls_walton_braun_speed_independent) {
             const double k2 = kStiffness / (eps * eps);
             // The driver reports s0 at the first step after the force vanished, late by <= one step
             // (v dt); 20000 steps per contact keep that below 0.1 % of s0 even for eps = 0.9.
-            auto setup = collision_setup(choice(NormalKind::HLS), spec, b, b, v, 0, 0);
+            auto setup = collision_setup(choice(law_id<HystereticLinearSpring>), spec, b, b, v, 0, 0);
             setup.steps_per_contact = 20000;
             const auto r = run_two_body(setup);
             check_rel(r.restitution, cf::hls_restitution(kStiffness, k2), 0.005, label("HLS: eps = sqrt(k1/k2)", eps, v));
@@ -93,7 +93,7 @@ BOOST_AUTO_TEST_CASE(hsd_restitution_exact_over_speeds) {
         for (double v : {0.01, 0.1, 1.0, 10.0}) {
             InteractionSpec spec;
             spec.restitution = eps;
-            const auto r = run_two_body(collision_setup(choice(NormalKind::HSD), spec, g, std::nullopt, v, 0, 0));
+            const auto r = run_two_body(collision_setup(choice(law_id<HertzSpringDashpot>), spec, g, std::nullopt, v, 0, 0));
             check_rel(r.restitution, eps, 0.01, label("HSD: restitution = requested", eps, v));
             BOOST_TEST(r.min_normal_force >= 0);
         }

@@ -21,13 +21,13 @@ const Body kSphere = sphere(2.5e-3, 380e9, 0.23, 4000);
 const Material kWall{70e9, 0.33, 2700};
 
 struct Law {
-    NormalKind normal;
-    TangentialKind tangential;
+    NormalId normal;
+    TangentialId tangential;
 };
-const std::vector<Law> kLaws{{NormalKind::HSD, TangentialKind::Linear},  {NormalKind::HSD, TangentialKind::Coulomb},
-                             {NormalKind::HSD, TangentialKind::Mindlin}, {NormalKind::LSD, TangentialKind::Linear},
-                             {NormalKind::LSD, TangentialKind::Coulomb}, {NormalKind::HLS, TangentialKind::Linear},
-                             {NormalKind::HLS, TangentialKind::Coulomb}};
+const std::vector<Law> kLaws{{law_id<HertzSpringDashpot>, law_id<LinearSpringCoulomb>},  {law_id<HertzSpringDashpot>, law_id<CoulombLimit>},
+                             {law_id<HertzSpringDashpot>, law_id<MindlinDeresiewicz>}, {law_id<LinearSpringDashpot>, law_id<LinearSpringCoulomb>},
+                             {law_id<LinearSpringDashpot>, law_id<CoulombLimit>}, {law_id<HystereticLinearSpring>, law_id<LinearSpringCoulomb>},
+                             {law_id<HystereticLinearSpring>, law_id<CoulombLimit>}};
 
 TwoBodyResult impact(const Law& law, double eps, double theta_deg, double mu = kMu) {
     InteractionSpec spec;
@@ -42,7 +42,7 @@ TwoBodyResult impact(const Law& law, double eps, double theta_deg, double mu = k
 }
 
 std::string name(const Law& law, double theta) {
-    return to_string(ModelChoice{law.normal, law.tangential, CohesionKind::None, RollingKind::None}) + " at " +
+    return to_string(ModelChoice{law.normal, law.tangential, law_id<NoCohesion>, law_id<NoRolling>}) + " at " +
            std::to_string(static_cast<int>(theta)) + " deg";
 }
 

@@ -78,7 +78,7 @@ Metrics measure(const std::vector<Row>& rows) {
     return m;
 }
 
-TwoBodyResult run(NormalKind n, double eps, int record_every = 0) {
+TwoBodyResult run(NormalId n, double eps, int record_every = 0) {
     InteractionSpec spec;
     spec.restitution = eps;
     spec.stiffness = kStiffness;  // read only by LSD and HLS
@@ -96,7 +96,7 @@ const double kModulus = cf::effective_modulus(1.4e6, 0.35, 1.4e6, 0.35);
 BOOST_AUTO_TEST_CASE(hertz_elastic_vs_liggghts) {
     const auto rows = read_csv("hertz_elastic_liggghts.csv");
     const Metrics peer = measure(rows);
-    const auto r = run(NormalKind::HSD, 1.0, 1);
+    const auto r = run(law_id<HertzSpringDashpot>, 1.0, 1);
     check_rel(peer.contact_time(), cf::hertz_contact_time(kMass, kRadius, kModulus, kSpeed), 0.005, "LIGGGHTS t_c vs Hertz");
     check_rel(peer.max_overlap, cf::hertz_max_overlap(kMass, kRadius, kModulus, kSpeed), 0.005, "LIGGGHTS s_max vs Hertz");
     check_rel(r.contact_time, peer.contact_time(), 0.005, "soildem vs LIGGGHTS: t_c");
@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(hertz_elastic_vs_liggghts) {
 
 BOOST_AUTO_TEST_CASE(hertz_damped_vs_liggghts) {
     const Metrics peer = measure(read_csv("hertz_e0.5_liggghts.csv"));
-    const auto r = run(NormalKind::HSD, 0.5);
+    const auto r = run(law_id<HertzSpringDashpot>, 0.5);
     const double k = cf::hertz_stiffness(kModulus, kRadius), S = cf::hertz_length_scale(kMass, k, kSpeed);
     const auto unclipped = cf::damped_hertz_impact(cf::hsd_unclipped_alpha(0.5), false);
     const auto clipped = cf::damped_hertz_impact(cf::hsd_clipped_alpha(0.5), true);
@@ -154,7 +154,7 @@ BOOST_AUTO_TEST_CASE(hertz_damped_vs_liggghts) {
 
 BOOST_AUTO_TEST_CASE(hooke_damped_vs_lammps) {
     const Metrics peer = measure(read_csv("hooke_e0.5_lammps.csv"));
-    const auto r = run(NormalKind::LSD, 0.5);
+    const auto r = run(law_id<LinearSpringDashpot>, 0.5);
     check_rel(r.contact_time, peer.contact_time(), 0.01, "soildem vs LAMMPS hooke: t_c");
     check_rel(r.max_overlap, peer.max_overlap, 0.01, "soildem vs LAMMPS hooke: s_max");
     check_rel(r.max_normal_force, peer.max_force, 0.01, "soildem vs LAMMPS hooke: F_max");
@@ -166,7 +166,7 @@ BOOST_AUTO_TEST_CASE(hooke_damped_vs_lammps) {
 
 BOOST_AUTO_TEST_CASE(hysteresis_vs_liggghts) {
     const Metrics peer = measure(read_csv("hooke_hysteresis_e0.5_liggghts.csv"));
-    const auto r = run(NormalKind::HLS, 0.5);
+    const auto r = run(law_id<HystereticLinearSpring>, 0.5);
     check_rel(r.contact_time, peer.contact_time(), 0.01, "soildem HLS vs LIGGGHTS hooke/hysteresis: t_c");
     check_rel(r.max_overlap, peer.max_overlap, 0.01, "soildem HLS vs LIGGGHTS hooke/hysteresis: s_max");
     check_rel(r.max_normal_force, peer.max_force, 0.01, "soildem HLS vs LIGGGHTS hooke/hysteresis: F_max");

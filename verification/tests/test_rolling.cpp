@@ -18,9 +18,9 @@ namespace {
 constexpr double kG = 9.81, kMu = 0.3, kV0 = 0.5, kMuR = 0.05;
 const Body kGrain = soil_grain();
 
-TwoBodySetup floor_run(RollingKind rolling, double spin, double duration) {
+TwoBodySetup floor_run(RollingId rolling, double spin, double duration) {
     TwoBodySetup s;
-    s.model = choice(NormalKind::HSD, TangentialKind::Coulomb, CohesionKind::None, rolling);
+    s.model = choice(law_id<HertzSpringDashpot>, law_id<CoulombLimit>, law_id<NoCohesion>, rolling);
     s.spec.restitution = 0.5;
     s.spec.friction_static = s.spec.friction_dynamic = kMu;
     s.spec.rolling_friction = kMuR;
@@ -60,7 +60,7 @@ double stop_distance(const TwoBodyResult& r, double* t_stop = nullptr) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(sliding_to_rolling_without_resistance) {
-    const auto r = run_two_body(floor_run(RollingKind::None, 0, 0.2));
+    const auto r = run_two_body(floor_run(law_id<NoRolling>, 0, 0.2));
     check_rel(r.first_after.velocity.x(), cf::rolling_speed_after_slip(kV0), 0.02, "final speed vs 5 v0/7");
     check_rel(r.first_after.spin.y() * kGrain.radius, cf::rolling_speed_after_slip(kV0), 0.02, "final R w vs 5 v0/7");
     double t_roll = -1;
@@ -75,7 +75,7 @@ BOOST_AUTO_TEST_CASE(sliding_to_rolling_without_resistance) {
 BOOST_AUTO_TEST_CASE(constant_moment_stopping_distance) {
     const double t_stop = 7 * kV0 / (5 * kMuR * kG);
     {
-        const auto r = run_two_body(floor_run(RollingKind::A, kV0 / kGrain.radius, 1.3 * t_stop));
+        const auto r = run_two_body(floor_run(law_id<ConstantMomentRolling>, kV0 / kGrain.radius, 1.3 * t_stop));
         double t = 0;
         check_rel(stop_distance(r, &t), cf::rolling_stop_distance(kV0, kMuR, kG), 0.02,
                   "type A rolling from v0: stop distance 7 v0^2/(10 mu_r g)");
@@ -83,7 +83,7 @@ BOOST_AUTO_TEST_CASE(constant_moment_stopping_distance) {
         check_abs(r.first_after.velocity.x(), 0, 1e-4 * kV0, "type A: at rest at the end (v)");
     }
     {
-        const auto r = run_two_body(floor_run(RollingKind::A, 0, 1.3 * t_stop));
+        const auto r = run_two_body(floor_run(law_id<ConstantMomentRolling>, 0, 1.3 * t_stop));
         check_rel(stop_distance(r), cf::slide_then_roll_stop_distance(kV0, kMu, kMuR, kG), 0.02,
                   "type A sliding from v0 without spin: two-phase stop distance");
     }
@@ -91,7 +91,7 @@ BOOST_AUTO_TEST_CASE(constant_moment_stopping_distance) {
 
 BOOST_AUTO_TEST_CASE(type_c_comes_to_rest_without_rocking) {
     const double t_stop = 7 * kV0 / (5 * kMuR * kG);
-    const auto r = run_two_body(floor_run(RollingKind::C, kV0 / kGrain.radius, 1.5 * t_stop));
+    const auto r = run_two_body(floor_run(law_id<ElasticPlasticRolling>, kV0 / kGrain.radius, 1.5 * t_stop));
     double t = 0;
     check_rel(stop_distance(r, &t), cf::rolling_stop_distance(kV0, kMuR, kG), 0.02,
               "type C rolling from v0: stop distance 7 v0^2/(10 mu_r g)");

@@ -1,0 +1,161 @@
+#include "parameters.hpp"
+
+#include "cohesion/added_cohesion.hpp"
+#include "registry.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace soildem {
+
+namespace {
+using S = InteractionSpec;
+constexpr Range kNonNegative{};
+constexpr Range kPositive{.lo_open = true};
+constexpr Range kFraction{.hi = 1, .hi_open = false};  // [0, 1]
+}  // namespace
+
+const std::vector<Field<InteractionSpec>>& interaction_fields() {
+    static const std::vector<Field<S>> rows{
+        {.name = "restitution", .number = &S::restitution, .range = {.hi = 1, .lo_open = true, .hi_open = false},
+         .help = "coefficient of restitution eps of a binary collision (LSD, HLS, HSD; Mindlin's damping)"},
+        {.name = "friction_static", .number = &S::friction_static, .range = kNonNegative,
+         .help = "static friction coefficient mu_s (Table 3: soil-soil 0.75, soil-funnel 0.6)", .alias = "friction"},
+        {.name = "friction_dynamic", .number = &S::friction_dynamic, .range = {.hi_open = false, .upper = "friction_static"},
+         .help = "dynamic friction coefficient mu_d (Table 3: soil-soil 0.25)"},
+        {.name = "stiffness", .number = &S::stiffness, .unit = "N/m", .range = kNonNegative, .note = "(0 = from E*L)",
+         .help = "normal stiffness K of LSD/HLS; 0: Rocky's K = 1/(1/(E1 L1) + 1/(E2 L2))"},
+        {.name = "tangential_stiffness_ratio", .number = &S::tangential_stiffness_ratio, .range = kPositive,
+         .help = "r_K = K_t/K_n of the linear spring Coulomb limit"},
+        {.name = "hls_floor", .number = &S::hls_floor, .range = {.hi = 1},
+         .help = "HLS unloading floor lambda: F >= lambda K1 s (0: Walton-Braun)"},
+        {.name = "lsd_clip_tension", .flag = &S::lsd_clip_tension, .help = "LSD: clip the force at 0 (the damping is "
+         "then solved for the exact eps; reachable for eps > e^-2)", .omit_when_off = true},
+        {.name = "force_fraction", .number = &S::force_fraction, .range = kNonNegative,
+         .help = "constant cohesion f_c: F_a = f_c g min(m1, m2)", .grid = {0, 1, 2, 4, 8}},
+        {.name = "stiffness_fraction", .number = &S::stiffness_fraction, .range = kFraction,
+         .help = "linear cohesion k_a: F_a = k_a K (s + delta_a)", .grid = {0, 0.002, 0.005, 0.01, 0.02}},
+        {.name = "adhesive_distance", .number = &S::adhesive_distance, .unit = "m", .range = kNonNegative,
+         .help = "reach delta_a of constant and linear cohesion: they act while the gap < delta_a"},
+        {.name = "work_of_adhesion", .number = &S::work_of_adhesion, .unit = "J/m^2", .range = kNonNegative,
+         .help = "JKR work of adhesion w (w = 2 gamma for a surface energy gamma per surface; pull-off 1.5 pi w R*)",
+         .grid = {0.1, 0.5, 1.5, 4, 9.5}},
+        {.name = "rolling_friction", .number = &S::rolling_friction, .range = kNonNegative,
+         .help = "rolling resistance coefficient mu_r (lever arm R_r = R*)"},
+        {.name = "rolling_damping_ratio", .number = &S::rolling_damping_ratio, .range = kNonNegative,
+         .help = "type C rolling damping eta_r, fraction of critical"},
+        {.name = "bridge_surface_tension", .number = &S::bridge_surface_tension, .unit = "N/m", .range = kNonNegative,
+         .note = "(0 = no bridge)", .help = "liquid bridge: surface tension gamma (water 0.072)", .omit_when_off = true},
+        {.name = "bridge_contact_angle", .number = &S::bridge_contact_angle, .unit = "rad",
+         .range = {.hi = M_PI / 2, .text = "[0, pi/2)"}, .help = "liquid bridge: contact angle theta of the liquid "
+         "on the solid", .omit_when_off = true},
+        {.name = "bridge_volume", .number = &S::bridge_volume, .unit = "m^3", .range = kNonNegative,
+         .note = "(0 = no bridge)", .help = "liquid bridge: liquid volume V of one bridge (rupture at "
+         "(1 + theta/2) V^(1/3))", .omit_when_off = true},
+        {.name = "added_work_of_adhesion", .number = &S::added_work_of_adhesion, .unit = "J/m^2", .range = kNonNegative,
+         .note = "(0 = off)", .help = "added JKR adhesion w on top of the combination's cohesion (Hertzian normal "
+         "law; not with JKR cohesion)", .omit_when_off = true},
+        {.name = "added_force_fraction", .number = &S::added_force_fraction, .range = kNonNegative,
+         .note = "(0 = off)", .help = "added constant attraction f_b (cementation bonds): F = f_b g min(m1, m2)",
+         .omit_when_off = true},
+        {.name = "added_adhesive_distance", .number = &S::added_adhesive_distance, .unit = "m", .range = kNonNegative,
+         .help = "reach delta_b of the added constant attraction: it acts while the gap < delta_b",
+         .omit_when_off = true},
+    };
+    return rows;
+}
+
+const std::vector<Field<Material>>& material_fields() {
+    using M = Material;
+    static const std::vector<Field<M>> rows{
+        {.name = "young", .number = &M::young, .unit = "Pa", .range = {.lo_open = true, .hi_open = false},
+         .help = "Young's modulus E (inf: rigid; Table 3: 1.4 MPa)"},
+        {.name = "poisson", .number = &M::poisson, .range = {.lo = -1, .hi = 0.5, .lo_open = true, .hi_open = false},
+         .help = "Poisson's ratio nu (Table 3: 0.35)"},
+        {.name = "density", .number = &M::density, .unit = "kg/m^3", .range = kPositive,
+         .help = "density (walls: unused; not given by the paper)"},
+    };
+    return rows;
+}
+
+const Field<InteractionSpec>* find_interaction_field(const std::string& name) {
+    for (const auto& f : interaction_fields())
+        if (name == f.name) return &f;
+    return nullptr;
+}
+
+template <class T>
+std::string allowed_text(const Field<T>& f) {
+    std::string text;
+    if (f.flag) text = "true or false";
+    else if (f.range.text) text = f.range.text;
+    else {
+        const auto bound = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : format_value(v); };
+        text = std::string(f.range.lo_open ? "(" : "[") + bound(f.range.lo) + ", " +
+               (f.range.upper ? std::string(f.range.upper) : bound(f.range.hi)) + (f.range.hi_open ? ")" : "]");
+    }
+    if (*f.unit) text += std::string(" ") + f.unit;
+    if (*f.note) text += std::string(" ") + f.note;
+    return text;
+}
+template std::string allowed_text(const Field<InteractionSpec>&);
+template std::string allowed_text(const Field<Material>&);
+
+std::vector<std::string> laws_reading(const std::string& field) {
+    std::vector<std::string> names;
+    const auto scan = [&](const LawInfo& law, const std::string& label) {
+        std::istringstream words(law.parameters);
+        for (std::string w; words >> w;)
+            if (w == field) names.push_back(label);
+    };
+    const auto slot = [&](const auto& laws, const char* what) {
+        for (const LawInfo& law : laws) scan(law, std::string(what) + " " + law.name);
+    };
+    slot(slot_laws<Slot::Normal>, "normal");
+    slot(slot_laws<Slot::Tangential>, "tangential");
+    slot(slot_laws<Slot::Cohesion>, "cohesion");
+    slot(slot_laws<Slot::Rolling>, "rolling");
+    scan(AddedCohesion::info, "added cohesion");
+    return names;
+}
+
+std::string parameter_summary(const LawInfo& law, const InteractionSpec& s) {
+    std::string out;
+    std::istringstream words(law.parameters);
+    for (std::string w; words >> w;) {
+        const Field<InteractionSpec>* f = find_interaction_field(w);
+        if (!f) continue;
+        out += (out.empty() ? "" : ", ") + w + " = " +
+               (f->flag ? std::string(s.*(f->flag) ? "true" : "false") : format_value(s.*(f->number))) +
+               (*f->unit ? std::string(" ") + f->unit : "");
+    }
+    return out;
+}
+
+namespace {
+template <class T>
+void validate_fields(const T& value, const std::vector<Field<T>>& fields, const std::string& who) {
+    for (const auto& f : fields) {
+        if (!f.number) continue;
+        const double v = value.*(f.number);
+        double hi = f.range.hi;
+        if (f.range.upper)
+            for (const auto& g : fields)
+                if (std::string(g.name) == f.range.upper) hi = value.*(g.number) + 1e-15;  // mu_d = mu_s allowed
+        const bool above_lo = f.range.lo_open ? v > f.range.lo : v >= f.range.lo;
+        const bool below_hi = f.range.hi_open ? v < hi : v <= hi;
+        require(above_lo && below_hi, who + "." + f.name, v, allowed_text(f));
+    }
+}
+}  // namespace
+
+void validate(const InteractionSpec& s, const std::string& who) { validate_fields(s, interaction_fields(), who); }
+void validate(const Material& m, const std::string& who) { validate_fields(m, material_fields(), who); }
+
+void validate_bridge_volume(const InteractionSpec& s, double r_min, const std::string& who) {
+    const double v_min = 4.0 / 3.0 * M_PI * r_min * r_min * r_min;
+    require(s.bridge_volume < v_min, who + ".bridge_volume", s.bridge_volume,
+            "[0, " + format_value(v_min) + ") m^3 (below the smaller particle's volume)");
+}
+
+}  // namespace soildem

@@ -1,0 +1,61 @@
+// One table of the parameters a user sets: for each field of InteractionSpec and Material its name (the JSON
+// key; the CLI flag is the name with dashes), member, unit, allowed range, help and calibration grid. It drives
+// validation, the JSON reader and writer (repose/config.cpp), the CLI flags (cli/common.cpp), calibration's
+// lookup (soils/) and `soildem laws --json`; which laws read a field comes from the laws' own `info`.
+#pragma once
+
+#include "law_info.hpp"
+#include "material.hpp"
+
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+/// An interval; NaN is never inside. `upper` names a field of the same struct whose value is the upper bound.
+struct Range {
+    double lo = 0, hi = kInfinity;
+    bool lo_open = false, hi_open = true;
+    const char* text = nullptr;   ///< shown instead of the numbers, e.g. "[0, pi/2)"
+    const char* upper = nullptr;  ///< e.g. "friction_static": the bound is that field's value
+};
+
+template <class T>
+struct Field {
+    const char* name;               ///< JSON key; the CLI flag is --name with '_' -> '-'
+    double T::*number = nullptr;    ///< a number field, or
+    bool T::*flag = nullptr;        ///< a yes/no field (JSON true/false, a CLI flag without value)
+    const char* unit = "";          ///< SI unit, "" if dimensionless
+    Range range{};
+    const char* note = "";          ///< what special values mean, e.g. "(0 = from E*L)"
+    const char* help = "";
+    bool omit_when_off = false;     ///< JSON writer: written only when non-zero/true, so the stored parameters
+                                    ///< of runs made before the field existed stay the same (`--resume`)
+    std::vector<double> grid{};     ///< calibration grid of a law's strength field (LawInfo::strength)
+    const char* alias = nullptr;    ///< an older CLI flag name kept working ("friction")
+};
+
+const std::vector<Field<InteractionSpec>>& interaction_fields();
+const std::vector<Field<Material>>& material_fields();
+
+/// The row of `name`, or nullptr.
+const Field<InteractionSpec>* find_interaction_field(const std::string& name);
+
+/// "(0, 1]", "[0, friction_static]", "[0, inf) N/m (0 = from E*L)": the range as messages and help show it.
+template <class T>
+std::string allowed_text(const Field<T>& f);
+
+/// Names of the laws (and "added") that read an InteractionSpec field, from their LawInfo::parameters.
+std::vector<std::string> laws_reading(const std::string& field);
+
+/// "work_of_adhesion = 9.5 J/m^2, ...": the values of the fields a law reads (LawInfo::parameters).
+std::string parameter_summary(const LawInfo& law, const InteractionSpec&);
+
+/// Throws InvalidParameter "who.name = value is outside the allowed range ..." for the first field out of range.
+void validate(const InteractionSpec&, const std::string& who);
+void validate(const Material&, const std::string& who);
+
+/// The liquid of one bridge must be less than the smaller particle's volume (radius r_min [m]).
+void validate_bridge_volume(const InteractionSpec&, double r_min, const std::string& who);
+
+}  // namespace soildem
