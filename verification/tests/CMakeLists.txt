@@ -7,7 +7,8 @@ set(SOILDEM_VERIFICATION_SUITES
   liquid_bridge
   oblique_impact
   rolling
-  peer_runs)
+  peer_runs
+  registry)
 
 foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   add_executable(verify_${suite} test_${suite}.cpp)
