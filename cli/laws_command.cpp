@@ -1,5 +1,5 @@
-// `soildem laws [--json]`: the laws of each slot, the 17 combinations of the paper (Table 2) and the
-// compatibility rules and the contact parameters, all read from contact_laws/ (laws.hpp, parameters.cpp).
+// `soildem laws [--json]`: the laws of each slot, the 17 combinations of the paper (Table 2), the compatibility
+// rules and the contact parameters, all read from contact_laws/ (laws.hpp, parameters.cpp).
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -69,6 +69,8 @@ void print_text(const json& j) {
         out << "  " << std::left << std::setw(8) << c["id"].get<std::string>() << c["name"].get<std::string>() << '\n';
     out << "compatibility rules:\n";
     for (const auto& r : j["rules"]) out << "  - " << r.get<std::string>() << '\n';
+    out << "not yet implemented from the seed's Table 1: 3.2 parallel bond (HMB), 3.4 EEPA, 3.5 hysteretic spring "
+           "with adhesion, and 3.3 JKR on HLS\n";
     out << "contact parameters (JSON key; flag --key with dashes):\n";
     for (const auto& p : j["parameters"])
         out << "  " << std::left << std::setw(28) << p["name"].get<std::string>() << std::setw(34)
