@@ -17,6 +17,7 @@ void add_repose_command(CLI::App&);       ///< `soildem repose` (cli/repose_comm
 void add_sweep_command(CLI::App&);        ///< `soildem sweep` (cli/sweep_command.cpp; needs SOILDEM_HAVE_REPOSE)
 void add_calibrate_command(CLI::App&);    ///< `soildem calibrate` (cli/calibrate_command.cpp)
 void add_report_command(CLI::App&);       ///< `soildem report` and `soildem reproduce` (cli/report_command.cpp)
+void add_compare_command(CLI::App&);      ///< `soildem compare OLD NEW` (cli/compare_command.cpp)
 void add_diagnose_command(CLI::App&);     ///< `soildem diagnose` and `soildem synthesize` (cli/diagnose_command.cpp)
 
 }  // namespace soildem::cli

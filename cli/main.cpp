@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     soildem::cli::add_sweep_command(app);
     soildem::cli::add_report_command(app);
     soildem::cli::add_calibrate_command(app);
+    soildem::cli::add_compare_command(app);
     soildem::cli::add_diagnose_command(app);
 #endif
     return soildem::cli::run_guarded(app, argc, argv);
