@@ -9,7 +9,6 @@
 #include "soils/src/sweep.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 namespace soildem::cli {
@@ -29,11 +28,9 @@ std::vector<json> runs_of(const std::string& dir, const char* which) {
 }
 
 void run(const CompareOptions& o) {
-    const Comparison c = compare_sweeps(runs_of(o.before, "OLD"), runs_of(o.after, "NEW"));
-    if (!o.out.empty()) {
-        std::filesystem::create_directories(o.out);
-        write_comparison(o.out, c, o.before, o.after);
-    }
+    const auto before = runs_of(o.before, "OLD");  // OLD is checked first
+    const Comparison c = compare_sweeps(before, runs_of(o.after, "NEW"));
+    if (!o.out.empty()) write_comparison(o.out, c, o.before, o.after);
     if (o.json) {
         print_json(to_json(c));
         return;

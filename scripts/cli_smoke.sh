@@ -72,5 +72,11 @@ if "$soildem" diagnose --help >/dev/null 2>&1; then
   check "no half-written synthetic data" test ! -e "$tmp/h.csv"
 fi
 
+if "$soildem" compare --help >/dev/null 2>&1; then
+  check "compare refuses a folder without runs" refused "OLD = '$tmp/none' holds no run results" compare "$tmp/none" "$tmp/none"
+fi
+check "collide takes every parameter row as a flag" "$soildem" collide --normal LSD --added-force-fraction 0.5 --added-adhesive-distance 1e-4 --speed 0.01 --json
+check "collide refuses an infinite parameter by name" refused "contact.tangential_stiffness_ratio = inf" collide --tangential-stiffness-ratio inf
+
 echo "cli_smoke: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

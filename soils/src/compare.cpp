@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -89,6 +90,7 @@ nlohmann::json to_json(const Comparison& c) {
 
 void write_comparison(const std::string& dir, const Comparison& c, const std::string& before_label,
                       const std::string& after_label) {
+    std::filesystem::create_directories(dir);
     std::ostringstream md, csv, dat;
     std::size_t outside = 0;
     for (const auto& a : c.rows) outside += a.within_spread ? 0 : 1;

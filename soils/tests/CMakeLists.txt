@@ -15,3 +15,9 @@ target_link_libraries(test_diagnose PRIVATE soildem_soils Boost::unit_test_frame
 target_compile_definitions(test_diagnose PRIVATE BOOST_TEST_DYN_LINK)
 add_test(NAME soils_diagnose COMMAND test_diagnose --log_level=message --color_output=no)
 set_tests_properties(soils_diagnose PROPERTIES LABELS soils TIMEOUT 900)
+
+add_executable(test_compare test_compare.cpp)
+target_link_libraries(test_compare PRIVATE soildem_soils Boost::unit_test_framework)
+target_compile_definitions(test_compare PRIVATE BOOST_TEST_DYN_LINK)
+add_test(NAME soils_compare COMMAND test_compare --log_level=message --color_output=no)
+set_tests_properties(soils_compare PROPERTIES LABELS soils TIMEOUT 60)
