@@ -2,14 +2,12 @@
 
 #include "repose/output.hpp"
 #include "repose/repose.hpp"
+#include "run_pool.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace soildem {
 
@@ -105,49 +103,30 @@ SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& pl
             todo.push_back(k);
         }
     }
-    std::atomic<std::size_t> next{0};
-    std::mutex lock;
-    std::exception_ptr failure;
     const auto started = std::chrono::steady_clock::now();
     SweepProgress state;
     state.total = plan.size();
     state.skipped = outcome.skipped;
     state.done = outcome.skipped;
-    auto worker = [&] {
-        for (;;) {
-            const std::size_t t = next++;
-            if (t >= todo.size()) return;
-            {
-                std::lock_guard<std::mutex> g(lock);
-                if (failure) return;
-            }
-            const SweepRun& run = plan[todo[t]];
-            try {
-                const ReposeConfig c = config_for(base, run);
-                const ReposeResult r = run_repose(c);
-                const nlohmann::json s = summary_of(c, r, run);
-                std::lock_guard<std::mutex> g(lock);  // Debian's HDF5 is not thread-safe: one writer at a time
-                write_repose_hdf5((runs / (run.stem + ".h5")).string(), c, r);
-                write_file_atomically((runs / (run.stem + ".json")).string(), s.dump(1));  // last: marks it done
-                outcome.summaries[todo[t]] = s;
-                ++outcome.ran;
-                ++state.done;
-                state.last = run.stem;
-                state.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-                const double per_run = state.elapsed_s / static_cast<double>(outcome.ran);
-                state.eta_s = per_run * static_cast<double>(todo.size() - outcome.ran);
-                if (progress) progress(state);
-            } catch (...) {
-                std::lock_guard<std::mutex> g(lock);
-                if (!failure) failure = std::current_exception();
-                return;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(todo.size())); ++k) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    Serial serial;
+    run_jobs(todo.size(), jobs, [&](std::size_t t) {
+        const SweepRun& run = plan[todo[t]];
+        const ReposeConfig c = config_for(base, run);
+        const ReposeResult r = run_repose(c);
+        const nlohmann::json s = summary_of(c, r, run);
+        serial([&] {  // Debian's HDF5 is not thread-safe: one writer at a time
+            write_repose_hdf5((runs / (run.stem + ".h5")).string(), c, r);
+            write_file_atomically((runs / (run.stem + ".json")).string(), s.dump(1));  // last: marks it done
+            outcome.summaries[todo[t]] = s;
+            ++outcome.ran;
+            ++state.done;
+            state.last = run.stem;
+            state.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            const double per_run = state.elapsed_s / static_cast<double>(outcome.ran);
+            state.eta_s = per_run * static_cast<double>(todo.size() - outcome.ran);
+            if (progress) progress(state);
+        });
+    });
     return outcome;
 }
 

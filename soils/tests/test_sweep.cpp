@@ -1,12 +1,18 @@
 // Sweep bookkeeping: shards partition the plan; resume runs nothing twice and loses nothing; a run whose
-// summary is gone is redone; sharded folders merge to the same set as an unsharded sweep.
+// summary is gone is redone; sharded folders merge to the same set as an unsharded sweep. And the run pool
+// under sweeps, calibration and diagnosis: every job once; after a failure nothing new starts, then it is rethrown.
 #define BOOST_TEST_MODULE sweep
 #include <boost/test/unit_test.hpp>
 
+#include "soils/src/run_pool.hpp"
 #include "soils/src/sweep.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
+#include <thread>
 
 using namespace soildem;
 namespace fs = std::filesystem;
@@ -73,4 +79,40 @@ BOOST_AUTO_TEST_CASE(resume_and_merge) {
     for (std::size_t k = 0; k < plan.size(); ++k)
         if (k != 0) BOOST_TEST(check.summaries[k]["results"]["angle_height_deg"] == first.summaries[k]["results"]["angle_height_deg"]);
     fs::remove_all(root);
+}
+
+BOOST_AUTO_TEST_CASE(run_pool_runs_every_job_once) {
+    std::vector<std::atomic<int>> count(50);
+    run_jobs(count.size(), 3, [&](std::size_t k) { ++count[k]; });
+    for (const auto& c : count) BOOST_TEST(c == 1);
+    run_jobs(0, 2, [](std::size_t) { throw std::logic_error("no job to run"); });  // nothing to do: no thread
+}
+
+BOOST_AUTO_TEST_CASE(run_pool_failure_rule) {
+    // one at a time: the jobs before the failing one ran, none after it started
+    std::vector<int> started(10, 0);
+    BOOST_CHECK_THROW(run_jobs(started.size(), 1,
+                               [&](std::size_t k) {
+                                   started[k] = 1;
+                                   if (k == 2) throw std::runtime_error("job 2");
+                               }),
+                      std::runtime_error);
+    BOOST_TEST((started == std::vector<int>{1, 1, 1, 0, 0, 0, 0, 0, 0, 0}));
+    // two at a time: job 0 fails; job 1, if it started, is running then and finishes; nothing else starts
+    std::atomic<int> begun{0}, ended{0};
+    std::atomic<bool> zero_failed{false};
+    BOOST_CHECK_THROW(run_jobs(10, 2,
+                               [&](std::size_t k) {
+                                   ++begun;
+                                   if (k == 0) {
+                                       zero_failed = true;
+                                       throw std::runtime_error("job 0");
+                                   }
+                                   while (!zero_failed) std::this_thread::yield();  // job 0 runs beside it
+                                   std::this_thread::sleep_for(std::chrono::milliseconds(50));
+                                   ++ended;
+                               }),
+                      std::runtime_error);
+    BOOST_TEST(begun <= 2);
+    BOOST_TEST(ended == begun - 1);
 }
