@@ -1,8 +1,6 @@
 #include "diagnose.hpp"
 
-#include "repose/engine.hpp"
 #include "repose/output.hpp"
-#include "repose/repose.hpp"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
@@ -11,7 +9,6 @@
 #include <gsl/gsl_rng.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,94 +16,10 @@
 #include <fstream>
 #include <numeric>
 #include <sstream>
-#include <thread>
 
 namespace soildem {
 
 namespace fs = std::filesystem;
-
-// ---- the run cache ---------------------------------------------------------------------------------------
-
-RunCache::RunCache(std::string file) : file_(std::move(file)) {
-    if (file_.empty()) return;
-    std::ifstream in(file_);
-    for (std::string line; std::getline(in, line);) {
-        // a line cut short by a kill is not valid JSON: skip it (that run is simply made again)
-        const auto j = nlohmann::json::parse(line, nullptr, false);
-        if (j.is_object() && j.contains("key") && j["angle_deg"].is_number()) angle_[j["key"]] = j["angle_deg"];
-    }
-}
-
-bool RunCache::find(const std::string& key, double& angle) {
-    std::lock_guard<std::mutex> g(lock_);
-    const auto it = angle_.find(key);
-    if (it == angle_.end()) return false;
-    angle = it->second;
-    return true;
-}
-
-void RunCache::store(const std::string& key, double angle) {
-    std::lock_guard<std::mutex> g(lock_);
-    angle_[key] = angle;
-    ++made_;
-    if (!file_.empty()) {  // one complete line per run, flushed: the journal survives a kill
-        std::ofstream out(file_, std::ios::app);
-        out << nlohmann::json{{"key", key}, {"angle_deg", angle}}.dump() << "\n";
-    }
-}
-
-std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache& cache, int jobs,
-                             const std::function<void(std::size_t, std::size_t)>& progress, bool unstable_is_nan) {
-    std::vector<double> angle(configs.size(), NAN);
-    std::vector<std::string> key(configs.size());
-    std::vector<std::size_t> todo;
-    std::map<std::string, std::size_t> first;  // identical configurations in one batch run once
-    std::vector<std::pair<std::size_t, std::size_t>> copies;
-    for (std::size_t i = 0; i < configs.size(); ++i) {
-        key[i] = to_json(configs[i]).dump();
-        if (cache.find(key[i], angle[i])) {
-            cache.count_reuse();
-            continue;
-        }
-        const auto [it, fresh] = first.emplace(key[i], i);
-        if (fresh) todo.push_back(i);
-        else copies.emplace_back(i, it->second);
-    }
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex lock;
-    std::exception_ptr failure;
-    auto worker = [&] {
-        for (std::size_t t; (t = next++) < todo.size();) {
-            try {
-                ReposeConfig c = configs[todo[t]];
-                c.numerics.progress = false;
-                c.numerics.threads = 1;
-                double a = NAN;
-                try {
-                    a = run_repose(c).heap.angle_height_deg;
-                } catch (const Unstable&) {
-                    if (!unstable_is_nan) throw;
-                }
-                angle[todo[t]] = a;
-                cache.store(key[todo[t]], a);
-                const std::size_t d = ++done;
-                std::lock_guard<std::mutex> g(lock);
-                if (progress) progress(d, todo.size());
-            } catch (...) {
-                std::lock_guard<std::mutex> g(lock);
-                if (!failure) failure = std::current_exception();
-                next = todo.size();
-                return;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int k = 0; k < std::max(1, jobs); ++k) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-    for (const auto& [i, j] : copies) angle[i] = angle[j];
-    return angle;
-}
 
 ReposeConfig config_for(const ReposeConfig& baseline, const Condition& row, const std::vector<AddedEffect>& effects,
                         unsigned long seed) {
@@ -132,12 +45,8 @@ Simulated run_model(const ReposeConfig& base, const std::vector<Condition>& rows
     std::vector<ReposeConfig> all;
     for (const auto& row : rows)
         for (unsigned long s : seeds) all.push_back(config_for(base, row, effects, s));
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<double> a = simulate(all, cache, jobs, [&](std::size_t d, std::size_t n) {
-        if (!show) return;
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::fprintf(stderr, "diagnose: %s %zu/%zu new runs, %.0f s, ~%.0f s left\n", label.c_str(), d, n, el, el / d * (n - d));
-    }, unstable_is_nan);
+    const std::vector<double> a =
+        simulate(all, cache, jobs, show ? progress_lines("diagnose: " + label) : nullptr, unstable_is_nan);
     Simulated out;
     for (std::size_t r = 0; r < rows.size(); ++r) {
         double m = 0, v = 0;

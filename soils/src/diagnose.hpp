@@ -23,41 +23,14 @@
 
 #include "candidates.hpp"
 #include "conditions.hpp"
+#include "run_cache.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <functional>
-#include <map>
-#include <mutex>
 #include <string>
 #include <vector>
 
 namespace soildem {
-
-/// Simulated angles by their full configuration (parameters and seed). Optionally backed by a JSON-lines
-/// file: runs already in it are not repeated, so an interrupted diagnosis resumes where it stopped.
-class RunCache {
-public:
-    explicit RunCache(std::string file = "");
-    bool find(const std::string& key, double& angle_deg);
-    void store(const std::string& key, double angle_deg);
-    std::size_t made() const { return made_; }
-    std::size_t reused() const { return reused_; }
-    void count_reuse() { ++reused_; }
-
-private:
-    std::string file_;
-    std::map<std::string, double> angle_;
-    std::size_t made_ = 0, reused_ = 0;
-    std::mutex lock_;
-};
-
-/// Height-method angles of the configurations, `jobs` runs at a time, each run once (cache).
-/// `progress(done, total)` is called after every run made here. A run that goes unstable (soildem::Unstable)
-/// gives NaN when `unstable_is_nan` (a candidate's strength beyond what the time step resolves), else throws.
-std::vector<double> simulate(const std::vector<ReposeConfig>&, RunCache&, int jobs,
-                             const std::function<void(std::size_t, std::size_t)>& progress = {},
-                             bool unstable_is_nan = false);
 
 /// One effect switched on at a strength.
 struct AddedEffect {

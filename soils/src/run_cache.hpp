@@ -1,0 +1,44 @@
+// Height-method angles of many configurations, each simulated once: a cache by full configuration, optionally
+// journalled to a file so that a killed diagnosis or calibration resumes where it stopped.
+#pragma once
+
+#include "repose/config.hpp"
+
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+/// Simulated angles by their full configuration (parameters and seed). Optionally backed by a JSON-lines
+/// file: runs already in it are not repeated, so an interrupted diagnosis resumes where it stopped.
+class RunCache {
+public:
+    explicit RunCache(std::string file = "");
+    bool find(const std::string& key, double& angle_deg);
+    void store(const std::string& key, double angle_deg);
+    std::size_t made() const { return made_; }
+    std::size_t reused() const { return reused_; }
+    void count_reuse() { ++reused_; }
+
+private:
+    std::string file_;
+    std::map<std::string, double> angle_;
+    std::size_t made_ = 0, reused_ = 0;
+    std::mutex lock_;
+};
+
+/// Height-method angles of the configurations, `jobs` runs at a time (soils/src/run_pool.hpp), each run once
+/// (cache). `progress(done, total)` is called after every run made here, one call at a time. A run that goes
+/// unstable (soildem::Unstable) gives NaN when `unstable_is_nan` (a candidate's strength beyond what the time
+/// step resolves), else throws.
+std::vector<double> simulate(const std::vector<ReposeConfig>&, RunCache&, int jobs,
+                             const std::function<void(std::size_t, std::size_t)>& progress = {},
+                             bool unstable_is_nan = false);
+
+/// A `progress` for simulate: "LABEL done/total new runs, elapsed s, ~left s" on stderr, timed from this call.
+std::function<void(std::size_t, std::size_t)> progress_lines(const std::string& label);
+
+}  // namespace soildem
