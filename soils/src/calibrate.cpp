@@ -1,19 +1,16 @@
 #include "calibrate.hpp"
 
 #include "repose/output.hpp"
-#include "repose/repose.hpp"
+#include "run_cache.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 namespace soildem {
 
@@ -35,12 +32,9 @@ double& field(InteractionSpec& s, const std::string& name) {
 }  // namespace
 
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
-                                                 unsigned long seed, int jobs) {
+                                                 unsigned long seed, int jobs, const std::string& journal) {
     std::vector<CalibrationCurve> curves;
-    struct Job {
-        std::size_t curve, point;
-    };
-    std::vector<Job> todo;
+    std::vector<ReposeConfig> runs;  // curve by curve, grid point by grid point
     for (const ModelChoice& m : models) {
         const auto [name, grid] = calibration_grid(m.cohesion);
         CalibrationCurve c;
@@ -48,40 +42,23 @@ std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const
         c.combination = to_string(m);
         c.parameter = name;
         c.values = grid;
-        c.angles.assign(grid.size(), NAN);
-        for (std::size_t k = 0; k < grid.size(); ++k) todo.push_back({curves.size(), k});
+        for (const double value : grid) {
+            ReposeConfig r = base;
+            r.model = m;
+            r.model.rolling = base.model.rolling;
+            r.seed = seed;
+            field(r.particle_particle, name) = value;
+            runs.push_back(r);
+        }
         curves.push_back(c);
     }
-    std::atomic<std::size_t> next{0};
-    std::mutex lock;
-    std::exception_ptr failure;
-    auto worker = [&] {
-        for (std::size_t t; (t = next++) < todo.size();) {
-            try {
-                ReposeConfig c = base;
-                const ModelChoice m = models[todo[t].curve];
-                c.model = m;
-                c.model.rolling = base.model.rolling;
-                c.seed = seed;
-                c.numerics.threads = 1;
-                CalibrationCurve& curve = curves[todo[t].curve];
-                field(c.particle_particle, curve.parameter) = curve.values[todo[t].point];
-                const double angle = run_repose(c).heap.angle_height_deg;
-                std::lock_guard<std::mutex> g(lock);
-                curve.angles[todo[t].point] = angle;
-                std::fprintf(stderr, "calibrate: %s %s = %g -> %.1f deg (%zu/%zu)\n", curve.combination.c_str(),
-                             curve.parameter.c_str(), curve.values[todo[t].point], angle, t + 1, todo.size());
-            } catch (...) {
-                std::lock_guard<std::mutex> g(lock);
-                if (!failure) failure = std::current_exception();
-                return;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int k = 0; k < jobs; ++k) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    RunCache cache(journal);
+    const std::vector<double> angles = simulate(runs, cache, jobs, progress_lines("calibrate:"));
+    auto next = angles.begin();
+    for (CalibrationCurve& c : curves) {
+        c.angles.assign(next, next + c.values.size());
+        next += c.values.size();
+    }
     return curves;
 }
 

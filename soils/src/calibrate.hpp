@@ -27,8 +27,9 @@ struct CalibrationEntry {
 std::pair<std::string, std::vector<double>> calibration_grid(CohesionKind);
 
 /// Runs the grid for every combination (one seed, `jobs` at a time).
+/// Through a RunCache (soils/src/run_cache.hpp): with a `journal` file, runs already in it are not made again.
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
-                                                 unsigned long seed, int jobs);
+                                                 unsigned long seed, int jobs, const std::string& journal = "");
 
 /// The value whose (monotone, interpolated) angle equals target_deg.
 CalibrationEntry calibrate(const CalibrationCurve&, double target_deg);

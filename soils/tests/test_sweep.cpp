@@ -1,15 +1,18 @@
 // Sweep bookkeeping: shards partition the plan; resume runs nothing twice and loses nothing; a run whose
 // summary is gone is redone; sharded folders merge to the same set as an unsharded sweep. And the run pool
 // under sweeps, calibration and diagnosis: every job once; after a failure nothing new starts, then it is rethrown.
+// A calibration given a journal resumes from it.
 #define BOOST_TEST_MODULE sweep
 #include <boost/test/unit_test.hpp>
 
+#include "soils/src/calibrate.hpp"
 #include "soils/src/run_pool.hpp"
 #include "soils/src/sweep.hpp"
 
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -115,4 +118,22 @@ BOOST_AUTO_TEST_CASE(run_pool_failure_rule) {
                       std::runtime_error);
     BOOST_TEST(begun <= 2);
     BOOST_TEST(ended == begun - 1);
+}
+
+BOOST_AUTO_TEST_CASE(calibration_resumes_from_its_journal) {
+    const fs::path journal = fs::temp_directory_path() / "soildem_test_calibration_runs.jsonl";
+    fs::remove(journal);
+    auto lines = [&] {
+        std::ifstream in(journal);
+        std::size_t n = 0;
+        for (std::string l; std::getline(in, l);) ++n;
+        return n;
+    };
+    const std::vector<ModelChoice> one = {parse_combination("3.2.1")};
+    const auto first = calibration_curves(tiny(), one, 1, 2, journal.string());
+    BOOST_TEST(lines() == first.front().values.size());  // one journal line per run made
+    const auto again = calibration_curves(tiny(), one, 1, 2, journal.string());
+    BOOST_TEST(lines() == first.front().values.size());  // nothing made again
+    BOOST_TEST(again.front().angles == first.front().angles);
+    fs::remove(journal);
 }
