@@ -84,22 +84,6 @@ const Field<InteractionSpec>* find_interaction_field(const std::string& name) {
     return nullptr;
 }
 
-template <class T>
-std::string allowed_text(const Field<T>& f) {
-    std::string text;
-    if (f.flag) text = "true or false";
-    else if (f.range.text) text = f.range.text;
-    else {
-        const auto bound = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : format_value(v); };
-        text = std::string(f.range.lo_open ? "(" : "[") + bound(f.range.lo) + ", " +
-               (f.range.upper ? std::string(f.range.upper) : bound(f.range.hi)) + (f.range.hi_open ? ")" : "]");
-    }
-    if (*f.unit) text += std::string(" ") + f.unit;
-    if (*f.note) text += std::string(" ") + f.note;
-    return text;
-}
-template std::string allowed_text(const Field<InteractionSpec>&);
-template std::string allowed_text(const Field<Material>&);
 
 std::vector<std::string> laws_reading(const std::string& field) {
     std::vector<std::string> names;
@@ -131,23 +115,6 @@ std::string parameter_summary(const LawInfo& law, const InteractionSpec& s) {
     }
     return out;
 }
-
-namespace {
-template <class T>
-void validate_fields(const T& value, const std::vector<Field<T>>& fields, const std::string& who) {
-    for (const auto& f : fields) {
-        if (!f.number) continue;
-        const double v = value.*(f.number);
-        double hi = f.range.hi;
-        if (f.range.upper)
-            for (const auto& g : fields)
-                if (std::string(g.name) == f.range.upper) hi = value.*(g.number) + 1e-15;  // mu_d = mu_s allowed
-        const bool above_lo = f.range.lo_open ? v > f.range.lo : v >= f.range.lo;
-        const bool below_hi = f.range.hi_open ? v < hi : v <= hi;
-        require(above_lo && below_hi, who + "." + f.name, v, allowed_text(f));
-    }
-}
-}  // namespace
 
 void validate(const InteractionSpec& s, const std::string& who) { validate_fields(s, interaction_fields(), who); }
 void validate(const Material& m, const std::string& who) { validate_fields(m, material_fields(), who); }

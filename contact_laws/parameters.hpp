@@ -7,17 +7,22 @@
 #include "law_info.hpp"
 #include "material.hpp"
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace soildem {
 
-/// An interval; NaN is never inside. `upper` names a field of the same struct whose value is the upper bound.
+/// An interval; NaN is never inside. `upper` and `lower` name a field of the same struct whose value (times
+/// `lower_factor`) is the bound.
 struct Range {
     double lo = 0, hi = kInfinity;
     bool lo_open = false, hi_open = true;
     const char* text = nullptr;   ///< shown instead of the numbers, e.g. "[0, pi/2)"
     const char* upper = nullptr;  ///< e.g. "friction_static": the bound is that field's value
+    const char* lower = nullptr;  ///< e.g. "cylinder_diameter"
+    double lower_factor = 1;
 };
 
 template <class T>
@@ -43,7 +48,20 @@ const Field<InteractionSpec>* find_interaction_field(const std::string& name);
 
 /// "(0, 1]", "[0, friction_static]", "[0, inf) N/m (0 = from E*L)": the range as messages and help show it.
 template <class T>
-std::string allowed_text(const Field<T>& f);
+std::string allowed_text(const Field<T>& f) {
+    std::string text;
+    if (f.flag) text = "true or false";
+    else if (f.range.text) text = f.range.text;
+    else {
+        const auto bound = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : format_value(v); };
+        text = std::string(f.range.lo_open ? "(" : "[") + bound(f.range.lo) + ", " +
+               (f.range.upper ? std::string(f.range.upper) : bound(f.range.hi)) + (f.range.hi_open ? ")" : "]");
+        if (f.range.lower) text = std::string(f.range.lo_open ? "(" : "[") + f.range.lower + text.substr(text.find(','));
+    }
+    if (*f.unit) text += std::string(" ") + f.unit;
+    if (*f.note) text += std::string(" ") + f.note;
+    return text;
+}
 
 /// Names of the laws (and "added") that read an InteractionSpec field, from their LawInfo::parameters.
 std::vector<std::string> laws_reading(const std::string& field);
@@ -51,7 +69,26 @@ std::vector<std::string> laws_reading(const std::string& field);
 /// "work_of_adhesion = 9.5 J/m^2, ...": the values of the fields a law reads (LawInfo::parameters).
 std::string parameter_summary(const LawInfo& law, const InteractionSpec&);
 
-/// Throws InvalidParameter "who.name = value is outside the allowed range ..." for the first field out of range.
+/// Throws InvalidParameter "who.name = value is outside the allowed range ..." for the first number field of
+/// `value` outside its range (any struct with a table of Field rows).
+template <class T>
+void validate_fields(const T& value, const std::vector<Field<T>>& fields, const std::string& who) {
+    const auto field_value = [&](const char* name) {
+        for (const auto& g : fields)
+            if (std::string(g.name) == name) return value.*(g.number);
+        throw std::logic_error(std::string("no field ") + name);
+    };
+    for (const auto& f : fields) {
+        if (!f.number) continue;
+        const double v = value.*(f.number);
+        const double lo = f.range.lower ? f.range.lower_factor * field_value(f.range.lower) : f.range.lo;
+        const double hi = f.range.upper ? field_value(f.range.upper) + 1e-15 : f.range.hi;  // mu_d = mu_s allowed
+        const bool above_lo = f.range.lo_open ? v > lo : v >= lo;
+        const bool below_hi = f.range.hi_open ? v < hi : v <= hi;
+        require(above_lo && below_hi, who + "." + f.name, v, allowed_text(f));
+    }
+}
+
 void validate(const InteractionSpec&, const std::string& who);
 void validate(const Material&, const std::string& who);
 

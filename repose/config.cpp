@@ -24,25 +24,58 @@ ReposeConfig::ReposeConfig() {
 
 namespace {
 
-// The material and contact fields are parameters.cpp's table; the run's own fields are listed here.
-const std::vector<Field<Geometry>> kGeometryFields{{"particle_diameter", &Geometry::particle_diameter},
-                                                   {"size_spread", &Geometry::size_spread},
-                                                   {"cylinder_diameter", &Geometry::cylinder_diameter},
-                                                   {"cylinder_height", &Geometry::cylinder_height},
-                                                   {"base_diameter", &Geometry::base_diameter}};
-const std::vector<Field<Protocol>> kProtocolFields{{"fill_height", &Protocol::fill_height},
-                                                   {"fill_overfill", &Protocol::fill_overfill},
-                                                   {"settle_energy", &Protocol::settle_energy},
-                                                   {"settle_min_time", &Protocol::settle_min_time},
-                                                   {"settle_max_time", &Protocol::settle_max_time},
-                                                   {"lift_speed", &Protocol::lift_speed},
-                                                   {"lift_clearance", &Protocol::lift_clearance},
-                                                   {"lift_max_height", &Protocol::lift_max_height}};
-const std::vector<Field<Numerics>> kNumericsFields{{"dt", &Numerics::dt},
-                                                   {"steps_per_contact", &Numerics::steps_per_contact},
-                                                   {"design_speed", &Numerics::design_speed},
-                                                   {"skin", &Numerics::skin},
-                                                   {"max_overlap_fraction", &Numerics::max_overlap_fraction}};
+// The material and contact fields are parameters.cpp's table; the run's own fields are these. A range that
+// depends on another struct's field is checked in validate() below, with the row's text.
+constexpr Range kPositive{.lo_open = true};
+const std::vector<Field<Geometry>> kGeometryFields{
+    {.name = "particle_diameter", .number = &Geometry::particle_diameter, .unit = "m", .range = {.hi = 1, .lo_open = true},
+     .help = "sphere diameter (Table 3: 5 mm)"},
+    {.name = "size_spread", .number = &Geometry::size_spread, .range = {.hi = 0.5},
+     .help = "relative half-width of a uniform diameter spread (0 = monodisperse)"},
+    {.name = "cylinder_diameter", .number = &Geometry::cylinder_diameter, .unit = "m",
+     .range = {.lo_open = true, .text = "(2 particle diameters, inf)", .lower = "particle_diameter", .lower_factor = 2},
+     .help = "inner diameter of the cylinder (paper: 50 mm)"},
+    {.name = "cylinder_height", .number = &Geometry::cylinder_height, .unit = "m",
+     .range = {.lo_open = true, .text = "(1 particle diameter, inf)", .lower = "particle_diameter"},
+     .help = "height of the cylinder (paper: 60 mm)"},
+    {.name = "base_diameter", .number = &Geometry::base_diameter, .unit = "m",
+     .range = {.lo_open = true, .lower = "cylinder_diameter"}, .help = "D of the base; the angle is arctan(2H/D) (paper: 130 mm)"}};
+const std::vector<Field<Protocol>> kProtocolFields{
+    {.name = "fill_height", .number = &Protocol::fill_height, .unit = "m",
+     .range = {.lo_open = true, .hi_open = false, .text = "(1 particle diameter, cylinder_height]"},
+     .help = "fill to this height (the cylinder's)"},
+    {.name = "fill_overfill", .number = &Protocol::fill_overfill, .range = {.lo = 1, .hi = 3, .hi_open = false},
+     .help = "particles generated per estimated need (the excess is trimmed)"},
+    {.name = "settle_energy", .number = &Protocol::settle_energy, .unit = "J", .range = kPositive,
+     .help = "settled when the mean kinetic energy per particle is below this"},
+    {.name = "settle_min_time", .number = &Protocol::settle_min_time, .unit = "s",
+     .help = "time before the energy test applies"},
+    {.name = "settle_max_time", .number = &Protocol::settle_max_time, .unit = "s",
+     .range = {.lo_open = true, .lower = "settle_min_time"}, .help = "a settle stage gives up (and says so) after this"},
+    {.name = "lift_speed", .number = &Protocol::lift_speed, .unit = "m/s", .range = {.hi = 10, .lo_open = true, .hi_open = false},
+     .help = "constant lift speed, no acceleration (paper: 0.1 m/s)"},
+    {.name = "lift_clearance", .number = &Protocol::lift_clearance, .unit = "m",
+     .help = "lift until the cylinder's bottom is this far above the heap"},
+    {.name = "lift_max_height", .number = &Protocol::lift_max_height, .unit = "m", .range = kPositive,
+     .help = "the lift stops here at the latest; particles still inside are reported as carried"}};
+const std::vector<Field<Numerics>> kNumericsFields{
+    {.name = "dt", .number = &Numerics::dt, .unit = "s", .note = "(0 = automatic)", .help = "time step"},
+    {.name = "steps_per_contact", .number = &Numerics::steps_per_contact, .range = {.lo = 10},
+     .help = "automatic dt = shortest contact time / this"},
+    {.name = "design_speed", .number = &Numerics::design_speed, .unit = "m/s", .range = kPositive,
+     .help = "impact speed for the Hertz contact time"},
+    {.name = "skin", .number = &Numerics::skin, .unit = "m", .range = {.lo_open = true, .text = "(0, particle_diameter)"},
+     .help = "Verlet-list skin"},
+    {.name = "max_overlap_fraction", .number = &Numerics::max_overlap_fraction,
+     .range = {.hi = 1, .lo_open = true, .hi_open = false},
+     .help = "stop with a diagnosis if an overlap exceeds this fraction of R"}};
+
+template <class T>
+std::string allowed(const std::vector<Field<T>>& fields, const char* name) {
+    for (const auto& f : fields)
+        if (std::string(f.name) == name) return allowed_text(f);
+    throw std::logic_error(name);
+}
 
 template <class T>
 void read_fields(const nlohmann::json& j, T& target, const std::vector<Field<T>>& fields, const std::string& where) {
@@ -174,13 +207,7 @@ void validate(const ReposeConfig& c) {
     validate(c.particle_cylinder, "particle_cylinder");
     validate(c.particle_base, "particle_base");
     const Geometry& g = c.geometry;
-    require(g.particle_diameter > 0 && g.particle_diameter < 1, "geometry.particle_diameter", g.particle_diameter, "(0, 1) m");
-    require(g.size_spread >= 0 && g.size_spread < 0.5, "geometry.size_spread", g.size_spread, "[0, 0.5)");
-    require(g.cylinder_diameter > 2 * g.particle_diameter, "geometry.cylinder_diameter", g.cylinder_diameter,
-            "(2 particle diameters, inf) m");
-    require(g.cylinder_height > g.particle_diameter, "geometry.cylinder_height", g.cylinder_height,
-            "(1 particle diameter, inf) m");
-    require(g.base_diameter > g.cylinder_diameter, "geometry.base_diameter", g.base_diameter, "(cylinder_diameter, inf) m");
+    validate_fields(g, kGeometryFields, "geometry");
     const double r_min = 0.5 * g.particle_diameter * (1 - g.size_spread);  // the smallest size class
     for (const auto& [spec, who] : {std::pair{&c.particle_particle, "particle_particle"},
                                     std::pair{&c.particle_cylinder, "particle_cylinder"},
@@ -189,24 +216,14 @@ void validate(const ReposeConfig& c) {
         AddedCohesion::check(*spec, info(c.model.normal), info(c.model.cohesion), who);
     }
     const Protocol& p = c.protocol;
+    validate_fields(p, kProtocolFields, "protocol");
     require(p.fill_height > g.particle_diameter && p.fill_height <= g.cylinder_height, "protocol.fill_height",
-            p.fill_height, "(1 particle diameter, cylinder_height] m");
-    require(p.fill_overfill >= 1 && p.fill_overfill <= 3, "protocol.fill_overfill", p.fill_overfill, "[1, 3]");
-    require(p.settle_energy > 0, "protocol.settle_energy", p.settle_energy, "(0, inf) J");
-    require(p.settle_min_time >= 0, "protocol.settle_min_time", p.settle_min_time, "[0, inf) s");
-    require(p.settle_max_time > p.settle_min_time, "protocol.settle_max_time", p.settle_max_time, "(settle_min_time, inf) s");
-    require(p.lift_speed > 0 && p.lift_speed <= 10, "protocol.lift_speed", p.lift_speed, "(0, 10] m/s");
-    require(p.lift_clearance >= 0, "protocol.lift_clearance", p.lift_clearance, "[0, inf) m");
-    require(c.numerics.benchmark_steps >= 0, "numerics.benchmark_steps", static_cast<double>(c.numerics.benchmark_steps), "[0, inf)");
-    require(p.lift_max_height > 0, "protocol.lift_max_height", p.lift_max_height, "(0, inf) m");
+            p.fill_height, allowed(kProtocolFields, "fill_height"));
     const Numerics& n = c.numerics;
-    require(n.dt >= 0, "numerics.dt", n.dt, "[0, inf) s (0 = automatic)");
-    require(n.steps_per_contact >= 10, "numerics.steps_per_contact", n.steps_per_contact, "[10, inf)");
-    require(n.design_speed > 0, "numerics.design_speed", n.design_speed, "(0, inf) m/s");
-    require(n.skin > 0 && n.skin < g.particle_diameter, "numerics.skin", n.skin, "(0, particle_diameter) m");
+    require(n.benchmark_steps >= 0, "numerics.benchmark_steps", static_cast<double>(n.benchmark_steps), "[0, inf)");
+    validate_fields(n, kNumericsFields, "numerics");
+    require(n.skin < g.particle_diameter, "numerics.skin", n.skin, allowed(kNumericsFields, "skin"));
     require(n.threads >= 0 && n.threads <= 256, "numerics.threads", n.threads, "[0, 256]");
-    require(n.max_overlap_fraction > 0 && n.max_overlap_fraction <= 1, "numerics.max_overlap_fraction",
-            n.max_overlap_fraction, "(0, 1]");
 }
 
 }  // namespace soildem
