@@ -138,7 +138,8 @@ void ContactOptions::add_parameter_flags(CLI::App* app, const std::string& group
         std::replace(flag.begin(), flag.end(), '_', '-');
         const std::vector<std::string> readers = laws_reading(f.name);
         const bool added = !readers.empty() && readers.front() == "added cohesion";
-        const std::string help = std::string(f.help) + " [" + allowed_text(f) + "]";
+        std::string help = std::string(f.help) + "; allowed " + allowed_text(f);
+        if (flag == "friction-dynamic") help += "; default: --friction-static if given, else 0.25";  // resolve()
         const std::string names = "--" + flag + (f.alias ? std::string(",--") + f.alias : "");
         CLI::Option* opt;
         Entry e;
