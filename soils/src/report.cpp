@@ -295,7 +295,9 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
        << "![angles](figures/angles.png)\n\n![accuracy](figures/accuracy.png)\n\n"
        << "## The heaps (lowest seed of each combination, seen from the side)\n\n"
        << (heap_grid(fig_dir, ours, info.runs_dir) ? "![heaps](figures/heaps.png)\n"
-                                                   : "(not drawn: the runs' HDF5 files are not present; run the sweep)\n");
+           // a checkout keeps the picture but not the HDF5 files (.gitignore); the runs it shows are these
+           : fs::exists(fig_dir / "heaps.png") ? "![heaps](figures/heaps.png)\n"
+                                               : "(not drawn: the runs' HDF5 files are not present; run the sweep)\n");
 
     write_file_atomically((fs::path(dir) / "REPORT.md").string(), md.str());
     write_file_atomically((fs::path(dir) / "table5.csv").string(), t5.str());
