@@ -136,8 +136,7 @@ void ContactOptions::add_parameter_flags(CLI::App* app, const std::string& group
     for (const auto& f : interaction_fields()) {
         std::string flag = f.name;
         std::replace(flag.begin(), flag.end(), '_', '-');
-        const std::vector<std::string> readers = laws_reading(f.name);
-        const bool added = !readers.empty() && readers.front() == "added cohesion";
+        const bool added = reads(AddedCohesion::info, f.name);
         std::string help = std::string(f.help) + "; allowed " + allowed_text(f);
         if (flag == "friction-dynamic") help += "; default: --friction-static if given, else 0.25";  // resolve()
         const std::string names = "--" + flag + (f.alias ? std::string(",--") + f.alias : "");

@@ -5,7 +5,6 @@
 
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <memory>
 
 namespace soildem::cli {
@@ -18,9 +17,7 @@ json slot(const auto& laws) {
         json law{{"name", l.name}, {"description", l.description}, {"source", l.source},
                  {"table1", l.table1}, {"table2", l.table2}, {"hertzian", l.hertzian},
                  {"needs_hertzian_normal", l.needs_hertzian_normal}, {"replaces_elastic", l.replaces_elastic}};
-        law["parameters"] = json::array();
-        std::istringstream words(l.parameters);
-        for (std::string w; words >> w;) law["parameters"].push_back(w);
+        law["parameters"] = parameter_names(l);
         if (*l.strength) law["strength"] = l.strength;
         out.push_back(law);
     }

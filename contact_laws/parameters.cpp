@@ -3,6 +3,7 @@
 #include "cohesion/added_cohesion.hpp"
 #include "registry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -85,12 +86,22 @@ const Field<InteractionSpec>* find_interaction_field(const std::string& name) {
 }
 
 
+std::vector<std::string> parameter_names(const LawInfo& law) {
+    std::vector<std::string> names;
+    std::istringstream words(law.parameters);
+    for (std::string w; words >> w;) names.push_back(w);
+    return names;
+}
+
+bool reads(const LawInfo& law, const std::string& field) {
+    const auto names = parameter_names(law);
+    return std::find(names.begin(), names.end(), field) != names.end();
+}
+
 std::vector<std::string> laws_reading(const std::string& field) {
     std::vector<std::string> names;
     const auto scan = [&](const LawInfo& law, const std::string& label) {
-        std::istringstream words(law.parameters);
-        for (std::string w; words >> w;)
-            if (w == field) names.push_back(label);
+        if (reads(law, field)) names.push_back(label);
     };
     const auto slot = [&](const auto& laws, const char* what) {
         for (const LawInfo& law : laws) scan(law, std::string(what) + " " + law.name);
@@ -105,8 +116,7 @@ std::vector<std::string> laws_reading(const std::string& field) {
 
 std::string parameter_summary(const LawInfo& law, const InteractionSpec& s) {
     std::string out;
-    std::istringstream words(law.parameters);
-    for (std::string w; words >> w;) {
+    for (const std::string& w : parameter_names(law)) {
         const Field<InteractionSpec>* f = find_interaction_field(w);
         if (!f) continue;
         out += (out.empty() ? "" : ", ") + w + " = " +

@@ -54,16 +54,20 @@ std::string allowed_text(const Field<T>& f) {
     else if (f.range.text) text = f.range.text;
     else {
         const auto bound = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : format_value(v); };
-        text = std::string(f.range.lo_open ? "(" : "[") + bound(f.range.lo) + ", " +
-               (f.range.upper ? std::string(f.range.upper) : bound(f.range.hi)) + (f.range.hi_open ? ")" : "]");
-        if (f.range.lower) text = std::string(f.range.lo_open ? "(" : "[") + f.range.lower + text.substr(text.find(','));
+        text = std::string(f.range.lo_open ? "(" : "[") + (f.range.lower ? std::string(f.range.lower) : bound(f.range.lo)) +
+               ", " + (f.range.upper ? std::string(f.range.upper) : bound(f.range.hi)) + (f.range.hi_open ? ")" : "]");
     }
     if (*f.unit) text += std::string(" ") + f.unit;
     if (*f.note) text += std::string(" ") + f.note;
     return text;
 }
 
-/// Names of the laws (and "added") that read an InteractionSpec field, from their LawInfo::parameters.
+/// The fields a law reads: LawInfo::parameters split at spaces.
+std::vector<std::string> parameter_names(const LawInfo& law);
+/// Whether `law` reads `field`.
+bool reads(const LawInfo& law, const std::string& field);
+
+/// Labels ("cohesion JKR", "added cohesion") of the laws that read an InteractionSpec field.
 std::vector<std::string> laws_reading(const std::string& field);
 
 /// "work_of_adhesion = 9.5 J/m^2, ...": the values of the fields a law reads (LawInfo::parameters).

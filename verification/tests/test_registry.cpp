@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <set>
-#include <sstream>
 
 using namespace soildem;
 
@@ -77,8 +76,7 @@ BOOST_AUTO_TEST_CASE(rules_are_the_papers_and_one_table) {
 BOOST_AUTO_TEST_CASE(every_law_parameter_is_a_field_and_every_field_is_read) {
     std::set<std::string> declared;
     const auto collect = [&](const LawInfo& law) {
-        std::istringstream words(law.parameters);
-        for (std::string w; words >> w;) {
+        for (const std::string& w : parameter_names(law)) {
             BOOST_TEST(find_interaction_field(w) != nullptr, law.name << " reads unknown field " << w);
             declared.insert(w);
         }
