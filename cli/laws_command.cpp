@@ -15,11 +15,55 @@ json slot(const auto& laws) {
     json out = json::array();
     for (const LawInfo& l : laws) {
         json law{{"name", l.name}, {"description", l.description}, {"source", l.source},
-                 {"table1", l.table1}, {"table2", l.table2}, {"hertzian", l.hertzian},
-                 {"needs_hertzian_normal", l.needs_hertzian_normal}, {"replaces_elastic", l.replaces_elastic}};
+                 {"table1", l.table1}, {"table2", l.table2}, {"replaces_normal", l.replaces_normal}};
+        if (l.slot == Slot::Normal) law["hertzian"] = is_hertzian(l);
+        json needs = json::array();
+        for (const LawInfo& n : slot_laws<Slot::Normal>)
+            if (l.needs && !breaks_normal_rule(n, l)) needs.push_back(n.name);
+        if (l.needs) law["needs_normal"] = needs;
         law["parameters"] = parameter_names(l);
         if (*l.strength) law["strength"] = l.strength;
         out.push_back(law);
+    }
+    return out;
+}
+
+/// The seed's Table 1 (Mudarisov et al. 2025): its sections, to say which soildem implements and which not.
+struct Table1Row {
+    const char* section;
+    const char* model;
+};
+constexpr Table1Row kTable1[] = {
+    {"1.1", "linear spring-dashpot"}, {"1.2", "hysteretic linear spring"}, {"1.3", "Hertzian spring-dashpot"},
+    {"2.1", "linear spring Coulomb limit"}, {"2.2", "Coulomb limit"}, {"2.3", "Mindlin-Deresiewicz"},
+    {"3.1", "linear cohesion"}, {"3.2", "parallel bond (HMB)"}, {"3.3", "JKR"}, {"3.4", "EEPA"},
+    {"3.5", "hysteretic spring with adhesion and cohesion"}};
+
+json table1_json() {
+    json out = json::array();
+    for (const auto& row : kTable1) {
+        std::string law;
+        const auto scan = [&](const auto& list) {
+            for (const LawInfo& l : list)
+                if (std::string(l.table1) == row.section) law = l.name;
+        };
+        scan(slot_laws<Slot::Normal>);
+        scan(slot_laws<Slot::Tangential>);
+        scan(slot_laws<Slot::Cohesion>);
+        json r{{"section", row.section}, {"model", row.model}};
+        if (law.empty()) r["implemented"] = false;
+        else r["law"] = law, r["implemented"] = true;
+        out.push_back(r);
+    }
+    return out;
+}
+
+json combinations_json(const std::vector<PaperCombination>& rows, bool table2) {
+    json out = json::array();
+    for (const auto& row : rows) {
+        json c{{"id", row.id}, {"name", row.name}, {"table2", table2}};
+        c["table1"] = {info(row.choice.normal).table1, info(row.choice.tangential).table1, info(row.choice.cohesion).table1};
+        out.push_back(c);
     }
     return out;
 }
@@ -44,8 +88,9 @@ json laws_json() {
     j["tangential"] = slot(slot_laws<Slot::Tangential>);
     j["cohesion"] = slot(slot_laws<Slot::Cohesion>);
     j["rolling"] = slot(slot_laws<Slot::Rolling>);
-    j["combinations"] = json::array();
-    for (const auto& row : paper_combinations()) j["combinations"].push_back({{"id", row.id}, {"name", row.name}});
+    j["combinations"] = combinations_json(paper_combinations(), true);
+    j["beyond_table2"] = combinations_json(table1_combinations(), false);
+    j["table1"] = table1_json();
     j["rules"] = compatibility_rules();
     j["parameters"] = parameters_json();
     return j;
@@ -62,12 +107,28 @@ void print_text(const json& j) {
         }
     }
     out << "combinations (" << j["combinations"].size() << ", paper Table 2; add +rolling-A|C to a name for rolling):\n";
+    const auto sections = [](const json& c) {
+        std::string s;
+        for (const auto& t : c["table1"]) {
+            const std::string v = t;
+            s += (s.empty() ? "" : " + ") + (v.empty() ? std::string("Table 2 only") : v);
+        }
+        return s;
+    };
     for (const auto& c : j["combinations"])
-        out << "  " << std::left << std::setw(8) << c["id"].get<std::string>() << c["name"].get<std::string>() << '\n';
+        out << "  " << std::left << std::setw(8) << c["id"].get<std::string>() << std::setw(28)
+            << c["name"].get<std::string>() << "Table 1: " << sections(c) << '\n';
+    out << "combinations the seed's Table 1 allows beyond Table 2 (" << j["beyond_table2"].size() << "):\n";
+    for (const auto& c : j["beyond_table2"])
+        out << "  " << std::left << std::setw(8) << c["id"].get<std::string>() << std::setw(28)
+            << c["name"].get<std::string>() << "Table 1: " << sections(c) << '\n';
     out << "compatibility rules:\n";
     for (const auto& r : j["rules"]) out << "  - " << r.get<std::string>() << '\n';
-    out << "not yet implemented from the seed's Table 1: 3.2 parallel bond (HMB), 3.4 EEPA, 3.5 hysteretic spring "
-           "with adhesion, and 3.3 JKR on HLS\n";
+    std::string missing;
+    for (const auto& r : j["table1"])
+        if (!r["implemented"].get<bool>())
+            missing += (missing.empty() ? "" : ", ") + r["section"].get<std::string>() + " " + r["model"].get<std::string>();
+    if (!missing.empty()) out << "not yet implemented from the seed's Table 1: " << missing << '\n';
     out << "contact parameters (JSON key; flag --key with dashes):\n";
     for (const auto& p : j["parameters"])
         out << "  " << std::left << std::setw(28) << p["name"].get<std::string>() << std::setw(34)

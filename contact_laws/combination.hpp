@@ -1,7 +1,9 @@
 // A contact model: one normal, one tangential, one cohesion and one rolling law, composed in a fixed order.
 //
 //   1. normal    F_n from the overlap (and its rate)
-//   2. cohesion  F_a added along the normal: F = F_n + F_a  (F_a < 0 attracts)
+//   2. cohesion  F_a added along the normal: F = F_n + F_a  (F_a < 0 attracts); or, for a cohesion law that
+//                replaces the normal force (JKR, EEPA: LawInfo::replaces_normal), F from that law alone, which
+//                reads the normal law's parameters and history (so JKR on HSD and on HLS are one law)
 //   3. tangential capped by mu N with N = max(0, F + 2 F_adh): cohesion raises the cap as it raises the load
 //   4. rolling   limited by mu_r N R_r with the same N
 // Each law keeps its own history; the combination's history is just the four side by side.
@@ -64,10 +66,20 @@ struct Combination {
             fb = AddedCohesion::force_at(p.added, h.added, k.s);
             fb_contact = h.added.jkr.neck;
         }
-        const NormalForce fn = Normal::force(p.normal, h.normal, k);
-        const CohesionForce fa = Cohesion::force(p.cohesion, h.cohesion, k);
+        NormalForce fn;
+        CohesionForce fa;
         ContactForce out;
-        out.normal = fn.force + fa.force + fb.force;
+        if constexpr (Cohesion::info.replaces_normal) {
+            const NormalAdhesiveForce f =
+                Cohesion::template force<Normal>(p.cohesion, h.cohesion, k, p.normal, h.normal);
+            fn = {f.force, f.stiffness, f.contact};
+            fa.pull_off = f.pull_off;
+            out.normal = fn.force + fb.force;
+        } else {
+            fn = Normal::force(p.normal, h.normal, k);
+            fa = Cohesion::force(p.cohesion, h.cohesion, k);
+            out.normal = fn.force + fa.force + fb.force;
+        }
         out.touching = fn.contact || fa.contact || fb_contact;
         out.active = out.touching || fa.force != 0 || fb.force != 0;
         if (!out.touching) {

@@ -60,6 +60,15 @@ struct CohesionForce {
     bool contact = false;  ///< a physical contact persists (JKR neck at negative overlap)
 };
 
+/// What a cohesion law that replaces the normal force (LawInfo::replaces_normal: JKR, EEPA) returns: the whole
+/// normal force, and what the normal law and the cohesion law would have handed on separately.
+struct NormalAdhesiveForce {
+    double force = 0;      ///< total normal force incl. adhesion and damping [N], > 0 repulsive
+    double stiffness = 0;  ///< elastic tangent stiffness [N/m]
+    double pull_off = 0;   ///< F_adh >= 0 [N] for the friction cap mu (F + 2 F_adh)
+    bool contact = false;  ///< a physical contact (overlap or an adhesive neck)
+};
+
 /// The composed force of one contact (on body 1).
 struct ContactForce {
     double normal = 0;            ///< total normal force [N], > 0 repulsive; force on body 1 is -normal*n

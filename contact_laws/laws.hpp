@@ -8,6 +8,7 @@
 #pragma once
 
 #include "cohesion/constant_cohesion.hpp"
+#include "cohesion/elasto_plastic_adhesion.hpp"
 #include "cohesion/jkr.hpp"
 #include "cohesion/linear_cohesion.hpp"
 #include "cohesion/no_cohesion.hpp"
@@ -41,7 +42,9 @@ using TangentialLaws = LawList<NoFriction,           // 0
 using CohesionLaws = LawList<NoCohesion,             // 0
                              ConstantCohesion,       // 1  (Table 2 only)
                              LinearCohesion,         // 2  (3.1)
-                             JohnsonKendallRoberts>; // 3  (3.3)
+                             JohnsonKendallRoberts,  // 3  (3.3)
+                             EdinburghElastoPlasticAdhesion,  // 4  (3.4; beyond Table 2)
+                             HystereticSpringAdhesion>;       // 5  (3.5; beyond Table 2)
 using RollingLaws = LawList<NoRolling,               // none
                             ConstantMomentRolling,   // A
                             ElasticPlasticRolling>;  // C

@@ -43,6 +43,13 @@ struct InteractionSpec {
     double stiffness_fraction = 0.0;
     double adhesive_distance = 0.0;
     double work_of_adhesion = 0.0;
+    // EEPA and HSCM-adhesion (cohesion/elasto_plastic_adhesion.hpp)
+    double eepa_exponent = 1.5;
+    double eepa_adhesion_exponent = 1.5;
+    double plasticity_ratio = 0.0;
+    double adhesion_stiffness_ratio = 0.0;
+    double plastic_overlap_range = 0.0;
+    double pull_off_force = 0.0;
     double rolling_friction = 0.0;
     double rolling_damping_ratio = 1.0;
     // Added cohesion (cohesion/added_cohesion.hpp), on top of the combination's own cohesion; 0 = off.

@@ -31,7 +31,7 @@ const std::vector<Field<InteractionSpec>>& interaction_fields() {
         {.name = "hls_floor", .number = &S::hls_floor, .range = {.hi = 1},
          .help = "HLS unloading floor lambda: F >= lambda K1 s (0: Walton-Braun)"},
         {.name = "lsd_clip_tension", .flag = &S::lsd_clip_tension, .help = "LSD: clip the force at 0 (the damping is "
-         "then solved for the exact eps; reachable for eps > e^-2)", .omit_when_off = true},
+         "then solved for the exact eps; reachable for eps > e^-2)", .omit_when_default = true},
         {.name = "force_fraction", .number = &S::force_fraction, .range = kNonNegative,
          .help = "constant cohesion f_c: F_a = f_c g min(m1, m2)", .grid = {0, 1, 2, 4, 8}},
         {.name = "stiffness_fraction", .number = &S::stiffness_fraction, .range = kFraction,
@@ -41,27 +41,43 @@ const std::vector<Field<InteractionSpec>>& interaction_fields() {
         {.name = "work_of_adhesion", .number = &S::work_of_adhesion, .unit = "J/m^2", .range = kNonNegative,
          .help = "JKR work of adhesion w (w = 2 gamma for a surface energy gamma per surface; pull-off 1.5 pi w R*)",
          .grid = {0.1, 0.5, 1.5, 4, 9.5}},
+        {.name = "eepa_exponent", .number = &S::eepa_exponent, .range = {.lo = 1, .hi = 2, .hi_open = false},
+         .help = "EEPA loading exponent n: F = k1 s^n (3/2 Hertzian, 1 linear)", .omit_when_default = true},
+        {.name = "eepa_adhesion_exponent", .number = &S::eepa_adhesion_exponent,
+         .range = {.hi = 2, .lo_open = true, .hi_open = false},
+         .help = "EEPA adhesive exponent X: adhesive branch -kadh s^X", .omit_when_default = true},
+        {.name = "plasticity_ratio", .number = &S::plasticity_ratio, .range = {.hi = 1}, .note = "(0 = from restitution)",
+         .help = "EEPA plasticity lambda_p = 1 - k1/k2 (0: solved so an adhesion-free collision returns eps)",
+         .omit_when_default = true},
+        {.name = "adhesion_stiffness_ratio", .number = &S::adhesion_stiffness_ratio, .range = kNonNegative,
+         .help = "adhesive-branch stiffness kadh/k1 of HSCM-adhesion (Luding's kc/k1) and of EEPA (0: EEPA's from "
+         "work_of_adhesion, Morrissey)", .omit_when_default = true, .grid = {0.05, 0.1, 0.2, 0.5, 1}},
+        {.name = "plastic_overlap_range", .number = &S::plastic_overlap_range, .range = kFraction,
+         .note = "(0 = constant k2)", .help = "HSCM-adhesion phi_f: k2 grows with the largest overlap up to "
+         "phi_f 2 R* k2/(k2 - k1) (Luding 2008)", .omit_when_default = true},
+        {.name = "pull_off_force", .number = &S::pull_off_force, .unit = "N", .range = kNonNegative,
+         .help = "EEPA and HSCM-adhesion constant pull-off f0 while in contact: F = f_hys - f0", .omit_when_default = true},
         {.name = "rolling_friction", .number = &S::rolling_friction, .range = kNonNegative,
          .help = "rolling resistance coefficient mu_r (lever arm R_r = R*)"},
         {.name = "rolling_damping_ratio", .number = &S::rolling_damping_ratio, .range = kNonNegative,
          .help = "type C rolling damping eta_r, fraction of critical"},
         {.name = "bridge_surface_tension", .number = &S::bridge_surface_tension, .unit = "N/m", .range = kNonNegative,
-         .note = "(0 = no bridge)", .help = "liquid bridge: surface tension gamma (water 0.072)", .omit_when_off = true},
+         .note = "(0 = no bridge)", .help = "liquid bridge: surface tension gamma (water 0.072)", .omit_when_default = true},
         {.name = "bridge_contact_angle", .number = &S::bridge_contact_angle, .unit = "rad",
          .range = {.hi = M_PI / 2, .text = "[0, pi/2)"}, .help = "liquid bridge: contact angle theta of the liquid "
-         "on the solid", .omit_when_off = true},
+         "on the solid", .omit_when_default = true},
         {.name = "bridge_volume", .number = &S::bridge_volume, .unit = "m^3", .range = kNonNegative,
          .note = "(0 = no bridge)", .help = "liquid bridge: liquid volume V of one bridge (rupture at "
-         "(1 + theta/2) V^(1/3))", .omit_when_off = true},
+         "(1 + theta/2) V^(1/3))", .omit_when_default = true},
         {.name = "added_work_of_adhesion", .number = &S::added_work_of_adhesion, .unit = "J/m^2", .range = kNonNegative,
          .note = "(0 = off)", .help = "added JKR adhesion w on top of the combination's cohesion (Hertzian normal "
-         "law; not with JKR cohesion)", .omit_when_off = true},
+         "law; not with JKR cohesion)", .omit_when_default = true},
         {.name = "added_force_fraction", .number = &S::added_force_fraction, .range = kNonNegative,
          .note = "(0 = off)", .help = "added constant attraction f_b (cementation bonds): F = f_b g min(m1, m2)",
-         .omit_when_off = true},
+         .omit_when_default = true},
         {.name = "added_adhesive_distance", .number = &S::added_adhesive_distance, .unit = "m", .range = kNonNegative,
          .help = "reach delta_b of the added constant attraction: it acts while the gap < delta_b",
-         .omit_when_off = true},
+         .omit_when_default = true},
     };
     return rows;
 }

@@ -34,7 +34,7 @@ struct Field {
     Range range{};
     const char* note = "";          ///< what special values mean, e.g. "(0 = from E*L)"
     const char* help = "";
-    bool omit_when_off = false;     ///< JSON writer: written only when non-zero/true, so the stored parameters
+    bool omit_when_default = false; ///< JSON writer: written only when not the default, so the stored parameters
                                     ///< of runs made before the field existed stay the same (`--resume`)
     std::vector<double> grid{};     ///< calibration grid of a law's strength field (LawInfo::strength)
     const char* alias = nullptr;    ///< an older CLI flag name kept working ("friction")

@@ -38,21 +38,22 @@ template TangentialId parse_law<Slot::Tangential>(std::string_view);
 template CohesionId parse_law<Slot::Cohesion>(std::string_view);
 template RollingId parse_law<Slot::Rolling>(std::string_view);
 
-std::string hertz_rule_text(const LawInfo& law) {
-    std::string hertzian;
+std::string normal_rule_text(const LawInfo& law) {
+    std::string families, names;
+    for (auto [bit, word] : {std::pair{kLinearFamily, "linear"}, {kHystereticFamily, "hysteretic"}, {kHertzianFamily, "Hertzian"}})
+        if (law.needs & bit) families += (families.empty() ? "" : " or ") + std::string(word);
     for (const LawInfo& n : slot_laws<Slot::Normal>)
-        if (n.hertzian) hertzian += (hertzian.empty() ? "" : " or ") + std::string(n.name);
-    return std::string(law.description) + " (" + law.name + ") " + slot_name(law.slot) +
-           " requires the Hertzian normal model (" + hertzian + "): " + law.why +
-           (law.table2 ? " (seed Table 2)" : " (seed Table 1)");
+        if (!breaks_normal_rule(n, law)) names += (names.empty() ? "" : " or ") + std::string(n.name);
+    return std::string(law.description) + " (" + law.name + ") " + slot_name(law.slot) + " requires the " + families +
+           " normal model (" + names + "): " + law.why + (law.table2 ? " (seed Table 2)" : " (seed Table 1)");
 }
 
 std::vector<std::string> compatibility_rules() {
     std::vector<std::string> rules;
     for (const LawInfo& law : slot_laws<Slot::Tangential>)
-        if (law.needs_hertzian_normal) rules.push_back(hertz_rule_text(law));
+        if (law.needs) rules.push_back(normal_rule_text(law));
     for (const LawInfo& law : slot_laws<Slot::Cohesion>)
-        if (law.needs_hertzian_normal) rules.push_back(hertz_rule_text(law));
+        if (law.needs) rules.push_back(normal_rule_text(law));
     return rules;
 }
 
@@ -65,7 +66,7 @@ std::string to_string(const ModelChoice& c) {
 
 std::optional<std::string> broken_rule(const ModelChoice& c) {
     for (const LawInfo* law : {&info(c.tangential), &info(c.cohesion)})
-        if (breaks_hertz_rule(info(c.normal), *law)) return hertz_rule_text(*law);
+        if (breaks_normal_rule(info(c.normal), *law)) return normal_rule_text(*law);
     return std::nullopt;
 }
 
@@ -73,22 +74,50 @@ void check_compatible(const ModelChoice& c) {
     if (auto rule = broken_rule(c)) throw IncompatibleModel("combination " + to_string(c) + " refused: " + *rule);
 }
 
+namespace {
+/// Whether Table 2 pairs `law` with the normal law `normal` (JKR: only with HSD, though Table 1 allows HLS).
+bool in_table2(const LawInfo& normal, const LawInfo& law) {
+    return law.table2 && (!law.table2_needs || (law.table2_needs & normal.family));
+}
+
+/// Every compatible choice of laws, no slot empty and no rolling, whose laws all pass `keep`: normal i .
+/// tangential j . cohesion k in list order (laws.hpp), the rules pruning the rest.
+template <class Keep>
+std::vector<PaperCombination> combinations_where(Keep keep) {
+    std::vector<PaperCombination> rows;
+    for (std::uint8_t i = 0; i < NormalLaws::size; ++i)
+        for (std::uint8_t j = 1; j < TangentialLaws::size; ++j)
+            for (std::uint8_t k = 1; k < CohesionLaws::size; ++k) {
+                const ModelChoice c{NormalId{i}, TangentialId{j}, CohesionId{k}, law_id<NoRolling>};
+                if (broken_rule(c) || !keep(info(c.normal), info(c.tangential), info(c.cohesion))) continue;
+                rows.push_back({std::to_string(i + 1) + "." + std::to_string(j) + "." + std::to_string(k), to_string(c), c});
+            }
+    return rows;
+}
+}  // namespace
+
 const std::vector<PaperCombination>& paper_combinations() {
-    static const std::vector<PaperCombination> table = [] {
-        // Table 2: normal i . tangential j . cohesion k in list order (laws.hpp); the rules prune the rest.
-        std::vector<PaperCombination> rows;
-        for (std::uint8_t i = 0; i < NormalLaws::size; ++i)
-            for (std::uint8_t j = 0; j < TangentialLaws::size; ++j)
-                for (std::uint8_t k = 0; k < CohesionLaws::size; ++k) {
-                    const ModelChoice c{NormalId{i}, TangentialId{j}, CohesionId{k}, law_id<NoRolling>};
-                    const LawInfo &n = info(c.normal), &t = info(c.tangential), &a = info(c.cohesion);
-                    if (!n.table2 || !t.table2 || !a.table2 || broken_rule(c)) continue;
-                    rows.push_back({std::to_string(i + 1) + "." + std::to_string(j) + "." + std::to_string(k),
-                                    to_string(c), c});
-                }
-        return rows;
-    }();
+    static const std::vector<PaperCombination> table = combinations_where([](const LawInfo& n, const LawInfo& t, const LawInfo& a) {
+        return n.table2 && in_table2(n, t) && in_table2(n, a);
+    });
     return table;
+}
+
+const std::vector<PaperCombination>& table1_combinations() {
+    static const std::vector<PaperCombination> table = combinations_where([](const LawInfo& n, const LawInfo& t, const LawInfo& a) {
+        const bool in_table1 = *n.table1 && *t.table1 && (*a.table1 || a.table2);
+        return in_table1 && !(n.table2 && in_table2(n, t) && in_table2(n, a));
+    });
+    return table;
+}
+
+std::string combination_id(const ModelChoice& c) {
+    ModelChoice plain = c;
+    plain.rolling = law_id<NoRolling>;
+    for (const auto* list : {&paper_combinations(), &table1_combinations()})
+        for (const auto& row : *list)
+            if (row.choice == plain) return row.id;
+    return "";
 }
 
 std::string paper_id(const ModelChoice& c) {
@@ -100,24 +129,26 @@ std::string paper_id(const ModelChoice& c) {
 }
 
 ModelChoice parse_combination(std::string_view text, bool paper_only) {
-    for (const auto& row : paper_combinations())
-        if (text == row.id) return row.choice;
+    for (const auto* list : {&paper_combinations(), &table1_combinations()})
+        for (const auto& row : *list)
+            if (text == row.id) return row.choice;
     // NAME or NAME+rolling-X
     std::string body(text), rolling = "none";
     if (auto plus = body.find("+rolling-"); plus != std::string::npos) {
         rolling = body.substr(plus + 9);
         body = body.substr(0, plus);
     }
+    // NORMAL-TANGENTIAL-COHESION: no normal or tangential name has a dash, a cohesion name may ("HSCM-adhesion")
     std::vector<std::string> parts;
     for (std::size_t start = 0;;) {
-        const auto dash = body.find('-', start);
+        const auto dash = parts.size() < 2 ? body.find('-', start) : std::string::npos;
         parts.push_back(body.substr(start, dash - start));
         if (dash == std::string::npos) break;
         start = dash + 1;
     }
     if (parts.size() != 3)
         throw IncompatibleModel("combination '" + std::string(text) +
-                                "' is neither a paper id (1.1.1 ... 3.3.3) nor NORMAL-TANGENTIAL-COHESION[+rolling-A|C]"
+                                "' is neither a combination id (1.1.1 ... 3.3.3, and those beyond Table 2) nor NORMAL-TANGENTIAL-COHESION[+rolling-A|C]"
                                 " (e.g. HSD-mindlin-JKR); see `soildem laws`");
     const ModelChoice c{parse_law<Slot::Normal>(parts[0]), parse_law<Slot::Tangential>(parts[1]),
                         parse_law<Slot::Cohesion>(parts[2]), parse_law<Slot::Rolling>(rolling)};

@@ -106,7 +106,7 @@ const std::vector<Field<Numerics>> kNumericsFields{
     {.name = "skin", .number = &Numerics::skin, .unit = "m", .range = {.lo_open = true, .text = "(0, particle_diameter)"},
      .help = "Verlet-list skin"},
     {.name = "max_steps", .number = &Numerics::max_steps, .note = "(0 = 2e7)",
-     .help = "refuse a run whose protocol caps allow more time steps than this (raise it to run anyway)", .omit_when_off = true},
+     .help = "refuse a run whose protocol caps allow more time steps than this (raise it to run anyway)", .omit_when_default = true},
     {.name = "max_overlap_fraction", .number = &Numerics::max_overlap_fraction,
      .range = {.hi = 1, .lo_open = true, .hi_open = false},
      .help = "stop with a diagnosis if an overlap exceeds this fraction of R"}};
@@ -146,10 +146,11 @@ void read_fields(const nlohmann::json& j, T& target, const std::vector<Field<T>>
 template <class T>
 nlohmann::json write_fields(const T& source, const std::vector<Field<T>>& fields) {
     nlohmann::json j = nlohmann::json::object();
+    static const T defaults{};
     for (const auto& f : fields) {
         if (f.flag) {
-            if (!(f.omit_when_off && !(source.*(f.flag)))) j[f.name] = source.*(f.flag);
-        } else if (!(f.omit_when_off && source.*(f.number) == 0)) {
+            if (!(f.omit_when_default && source.*(f.flag) == defaults.*(f.flag))) j[f.name] = source.*(f.flag);
+        } else if (!(f.omit_when_default && source.*(f.number) == defaults.*(f.number))) {
             j[f.name] = source.*(f.number);
         }
     }

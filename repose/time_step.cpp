@@ -21,9 +21,9 @@ double shortest(const ReposeConfig& c, Time time) {
     const double r = 0.5 * d, m = c.particle.density * M_PI * d * d * d / 6;
     const double v = c.numerics.design_speed;
     const PairGeometry pp = sphere_sphere(r, m, r, m), pw = sphere_wall(r, m);
-    return std::min({time(c.model.normal, mix(c.particle, c.particle), pp, c.particle_particle, v),
-                     time(c.model.normal, mix(c.particle, c.cylinder_wall), pw, c.particle_cylinder, v),
-                     time(c.model.normal, mix(c.particle, c.base_wall), pw, c.particle_base, v)});
+    return std::min({time(c.model, mix(c.particle, c.particle), pp, c.particle_particle, v),
+                     time(c.model, mix(c.particle, c.cylinder_wall), pw, c.particle_cylinder, v),
+                     time(c.model, mix(c.particle, c.base_wall), pw, c.particle_base, v)});
 }
 double shortest_contact_time(const ReposeConfig& c) { return shortest(c, contact_time_estimate); }
 double shortest_branch_time(const ReposeConfig& c) { return shortest(c, shortest_branch_time_estimate); }
@@ -36,7 +36,7 @@ double time_step_bound(const ReposeConfig& c) {
 
 double automatic_time_step(const ReposeConfig& c) {
     double dt = std::min(shortest_contact_time(c) / c.numerics.steps_per_contact, shortest_branch_time(c) / kBranchSteps);
-    if (info(c.model.normal).hertzian)  // a Hertz contact is an elastic continuum: its Rayleigh time bounds dt
+    if (is_hertzian(info(c.model.normal)))  // a Hertz contact is an elastic continuum: its Rayleigh time bounds dt
         dt = std::min(dt, 0.2 * rayleigh_time(c.particle, 0.5 * c.geometry.particle_diameter * (1 - c.geometry.size_spread)));
     return dt;
 }

@@ -200,7 +200,7 @@ double estimated(const TwoBodySetup& s, Estimate estimate) {
     const Pair pair = pair_of(s);
     const Frame f = frame_of(s, s.first, s.second);
     const double v = std::max({std::abs(f.v_rel.dot(f.n)), f.v_rel.norm(), 0.05});
-    return estimate(s.model.normal, pair.material, pair.geometry, s.spec, v);
+    return estimate(s.model, pair.material, pair.geometry, s.spec, v);
 }
 }  // namespace
 

@@ -36,6 +36,11 @@ struct AddedCohesion {
         .source = "Willett et al. 2000; Lian et al. 1993; Johnson, Kendall & Roberts 1971",
         .parameters = "bridge_surface_tension bridge_contact_angle bridge_volume added_work_of_adhesion "
                       "added_force_fraction added_adhesive_distance"};
+    /// The added JKR's own traits: it adds JKR's excess over the Hertz force to the normal law's force
+    /// (JohnsonKendallRoberts::excess), so it needs a Hertzian normal law.
+    static constexpr LawInfo jkr_info{.slot = Slot::Added, .name = "added JKR", .description = "added JKR adhesion",
+        .source = "Johnson, Kendall & Roberts 1971", .parameters = "added_work_of_adhesion", .needs = kHertzianFamily,
+        .why = "it adds JKR's excess over the Hertz force to the normal force"};
     struct Params {
         bool on = false;       ///< anything is added
         bool jkr_on = false;   ///< the added JKR is on
@@ -57,10 +62,9 @@ struct AddedCohesion {
         const double w = spec.added_work_of_adhesion;
         if (!(w > 0)) return;
         const std::string field = (who.empty() ? "" : who + ".") + "added_work_of_adhesion = " + format_value(w);
-        if (breaks_hertz_rule(normal, JohnsonKendallRoberts::info))
-            throw InvalidParameter(field + " refused with the " + normal.name + " normal law: " +
-                                   hertz_rule_text(JohnsonKendallRoberts::info));
-        if (cohesion.replaces_elastic)
+        if (breaks_normal_rule(normal, jkr_info))
+            throw InvalidParameter(field + " refused with the " + normal.name + " normal law: " + normal_rule_text(jkr_info));
+        if (cohesion.replaces_normal)
             throw InvalidParameter(field + " refused: the combination's cohesion " + cohesion.name +
                                    " already replaces the elastic force; raise " + cohesion.strength + " instead");
     }
@@ -110,7 +114,7 @@ struct AddedCohesion {
     static CohesionForce force(const Params& p, History& h, const Kinematics& k) {
         CohesionForce out = LiquidBridge::force(p.bridge, h.bridge, k);
         if (p.jkr_on) {
-            const CohesionForce j = JohnsonKendallRoberts::force(p.jkr, h.jkr, k);
+            const CohesionForce j = JohnsonKendallRoberts::excess(p.jkr, h.jkr, k);
             out.force += j.force;
             out.pull_off += j.pull_off;
             out.contact = out.contact || j.contact;

@@ -11,8 +11,16 @@
 //             F = -(8/9) F_c;
 //   retreat:  the neck survives into negative overlap down to s_f = -(3/4)(pi^2 w^2 R* / E*^2)^(1/3)
 //             (F = -(5/9) F_c there), then breaks.
-// Pairing: JKR replaces the Hertz elastic force of HSD, so this law returns F_JKR - K_hz max(s,0)^(3/2) and
-//   the HSD law adds the Hertz part and its damping. Only valid with a Hertzian normal law (its traits).
+// Pairing (LawInfo::replaces_normal: this law returns the whole normal force, through `force<Normal>`):
+//   F = F_normal(s) + [F_JKR(a) - K_hz max(s, 0)^(3/2)], the normal law's force plus JKR's excess over Hertz.
+//   On HSD (Table 2) the Hertz parts cancel: F = F_JKR plus HSD's damping, the sum clipped where HSD clips
+//   its own force (F_HSD >= 0: no damping inside the neck). On HLS (Table 1 allows JKR with "models 2 or 3")
+//   the hysteretic spring carries the repulsion and its loop the dissipation, and the neck adds the same
+//   adhesive excess: F = F_HLS(s) + F_JKR(a) - K_hz s+^(3/2), with K_hz = (4/3) E* sqrt(R*) from the
+//   material. Snap-in, the neck, its break at s_f and the pull-off under load control F_c = 1.5 pi w R* stay
+//   JKR's (all at s <= 0, where the spring carries no force); the loop adds Walton-Braun's area, and the
+//   sticking speed follows from both (verification/tests/test_jkr.cpp, against an independent integration).
+//   Refused with LSD (the rule, from the traits).
 // Friction: the cap becomes mu (F_total + 2 F_c) (Thornton & Yin 1991), positive through the neck.
 // History: whether the neck exists, and sqrt(a) from the last step (Newton's start).
 #pragma once
@@ -28,8 +36,9 @@ namespace soildem {
 struct JohnsonKendallRoberts {
     static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "JKR", .description = "Johnson-Kendall-Roberts",
         .source = "Johnson, Kendall & Roberts 1971", .parameters = "work_of_adhesion", .strength = "work_of_adhesion",
-        .table1 = "3.3", .table2 = true, .needs_hertzian_normal = true, .replaces_elastic = true,
-        .why = "JKR replaces the Hertz elastic force"};
+        .table1 = "3.3", .table2 = true, .needs = kHystereticFamily | kHertzianFamily,
+        .table2_needs = kHertzianFamily, .replaces_normal = true,
+        .why = "its neck is a Hertzian contact's, laid on a Hertzian or hysteretic spring"};
     struct Params {
         double young_eff = 0;     ///< E* [Pa]
         double radius_eff = 0;    ///< R* [m]
@@ -95,7 +104,17 @@ struct JohnsonKendallRoberts {
         return 4 * p.young_eff * a3 / (3 * p.radius_eff) - p.adhesion * std::sqrt(a3);
     }
 
-    static CohesionForce force(const Params& p, History& h, const Kinematics& k) {
+    /// The whole normal force (LawInfo::replaces_normal): the normal law's force plus JKR's excess over Hertz.
+    template <class Normal>
+    static NormalAdhesiveForce force(const Params& p, History& h, const Kinematics& k, const typename Normal::Params& pn,
+                                     typename Normal::History& hn) {
+        const NormalForce fn = Normal::force(pn, hn, k);
+        const CohesionForce fa = excess(p, h, k);
+        return {fn.force + fa.force, fn.stiffness, fa.pull_off, fn.contact || fa.contact};
+    }
+
+    /// JKR's excess over the Hertz force, F_JKR(a) - K_hz max(s, 0)^(3/2), and the neck (the added JKR's force).
+    static CohesionForce excess(const Params& p, History& h, const Kinematics& k) {
         if (!h.neck) {
             if (k.s < 0) return {};
             h.neck = true;  // snap-in on touching

@@ -24,7 +24,7 @@ namespace soildem {
 struct HertzSpringDashpot {
     static constexpr LawInfo info{.slot = Slot::Normal, .name = "HSD", .description = "Hertzian spring-dashpot",
         .source = "Hertz 1882; Tsuji et al. 1992 (damping form)", .parameters = "restitution", .table1 = "1.3",
-        .table2 = true, .hertzian = true};
+        .table2 = true, .family = kHertzianFamily};
     struct Params {
         double k_hertz = 0;  ///< K_hz [N/m^1.5]
         double damping = 0;  ///< alpha sqrt(m* K_hz) [N s / m^1.25]

@@ -21,7 +21,8 @@ namespace soildem {
 
 struct HystereticLinearSpring {
     static constexpr LawInfo info{.slot = Slot::Normal, .name = "HLS", .description = "hysteretic linear spring (Walton-Braun)",
-        .source = "Walton & Braun 1986", .parameters = "stiffness restitution hls_floor", .table1 = "1.2", .table2 = true};
+        .source = "Walton & Braun 1986", .parameters = "stiffness restitution hls_floor", .table1 = "1.2", .table2 = true,
+        .family = kHystereticFamily};
     struct Params {
         double k_load = 0;    ///< K1 [N/m]
         double k_unload = 0;  ///< K2 [N/m]

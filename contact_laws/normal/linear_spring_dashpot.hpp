@@ -24,7 +24,7 @@ namespace soildem {
 struct LinearSpringDashpot {
     static constexpr LawInfo info{.slot = Slot::Normal, .name = "LSD", .description = "linear spring-dashpot",
         .source = "Cundall & Strack 1979; Schwager & Poeschel 2007 (clip)", .parameters = "stiffness restitution lsd_clip_tension",
-        .table1 = "1.1", .table2 = true};
+        .table1 = "1.1", .table2 = true, .family = kLinearFamily};
     struct Params {
         double stiffness = 0;  ///< K [N/m]
         double damping = 0;    ///< C [N s/m]

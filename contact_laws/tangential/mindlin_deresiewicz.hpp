@@ -36,7 +36,7 @@ struct MindlinDeresiewicz {
     static constexpr LawInfo info{.slot = Slot::Tangential, .name = "mindlin", .description = "Mindlin-Deresiewicz",
         .source = "Mindlin & Deresiewicz 1953; Thornton 1991; Thornton et al. 2011",
         .parameters = "friction_static friction_dynamic restitution", .table1 = "2.3", .table2 = true,
-        .needs_hertzian_normal = true, .why = "its slip limit and stiffness follow the Hertz contact radius"};
+        .needs = kHertzianFamily, .why = "its slip limit and stiffness follow the Hertz contact radius"};
     struct Params {
         double shear_to_young = 0;  ///< 4 G*/E*  (k_t0 = this * k_n)
         double mu_static = 0, mu_dynamic = 0;

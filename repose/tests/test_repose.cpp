@@ -164,14 +164,14 @@ BOOST_AUTO_TEST_CASE(bad_configuration_is_refused_naming_the_field) {
     BOOST_TEST(refused({{"geometry", {{"base_diameter", 0.01}}}}, "geometry.base_diameter"));
     BOOST_TEST(refused({{"protocol", {{"lift_sped", 0.1}}}}, "protocol.lift_sped"));
     // the refusals quote the one rule text, derived from the laws' traits
-    BOOST_TEST(refused({{"combo", "LSD-mindlin-linear"}}, hertz_rule_text(MindlinDeresiewicz::info)));
-    BOOST_TEST(refused({{"combo", "HLS-coulomb-JKR"}}, hertz_rule_text(JohnsonKendallRoberts::info)));
+    BOOST_TEST(refused({{"combo", "LSD-mindlin-linear"}}, normal_rule_text(MindlinDeresiewicz::info)));
+    BOOST_TEST(refused({{"combo", "LSD-coulomb-JKR"}}, normal_rule_text(JohnsonKendallRoberts::info)));
     // added cohesion: ranges, the liquid below a particle's volume, the added JKR's rule
     BOOST_TEST(refused({{"particle_particle", {{"bridge_contact_angle", 2.0}}}}, "particle_particle.bridge_contact_angle"));
     BOOST_TEST(refused({{"particle_particle", {{"bridge_surface_tension", 0.072}, {"bridge_volume", 1e-6}}}},
                        "particle_particle.bridge_volume"));
     BOOST_TEST(refused({{"combo", "LSD-coulomb-linear"}, {"particle_base", {{"added_work_of_adhesion", 0.1}}}},
-                       hertz_rule_text(JohnsonKendallRoberts::info)));
+                       normal_rule_text(AddedCohesion::jkr_info)));
     BOOST_TEST(refused({{"combo", "HSD-coulomb-JKR"}, {"particle_particle", {{"added_work_of_adhesion", 0.1}}}},
                        "particle_particle.added_work_of_adhesion"));
     // a time step above the stable bound is refused before anything runs

@@ -34,8 +34,8 @@ void capillary_cohesion(ReposeConfig& c, const Condition& row, double k) {
 }
 
 std::string clay_refusal(const ReposeConfig& base, const std::vector<Condition>& rows) {
-    if (breaks_hertz_rule(info(base.model.normal), JohnsonKendallRoberts::info))
-        return "an added JKR adhesion is refused: " + hertz_rule_text(JohnsonKendallRoberts::info);
+    if (breaks_normal_rule(info(base.model.normal), AddedCohesion::jkr_info))
+        return "an added JKR adhesion is refused: " + normal_rule_text(AddedCohesion::jkr_info);
     return needs_covariate(rows, "clay_pct");
 }
 void clay_cohesion(ReposeConfig& c, const Condition& row, double w_ref) {

@@ -10,7 +10,9 @@ set(SOILDEM_VERIFICATION_SUITES
   rolling
   peer_runs
   registry
-  mindlin)
+  mindlin
+  plastic_adhesion
+  jkr)
 
 foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   add_executable(verify_${suite} test_${suite}.cpp)

@@ -344,11 +344,11 @@ BOOST_AUTO_TEST_CASE(added_jkr_refused_without_hertz_or_on_jkr) {
     using Jkr = Combination<HertzSpringDashpot, MindlinDeresiewicz, JohnsonKendallRoberts, NoRolling>;
     for (const std::string& m : {message(std::type_identity<Lsd>{}), message(std::type_identity<Hls>{})}) {
         BOOST_TEST(m.find("added_work_of_adhesion") != std::string::npos);
-        BOOST_TEST(m.find(hertz_rule_text(JohnsonKendallRoberts::info)) != std::string::npos);
+        BOOST_TEST(m.find(normal_rule_text(AddedCohesion::jkr_info)) != std::string::npos);
     }
     // the rule quoted is the registry's own
     BOOST_TEST(broken_rule(choice(law_id<LinearSpringDashpot>, law_id<NoFriction>, law_id<JohnsonKendallRoberts>)).value_or("") ==
-               std::string(hertz_rule_text(JohnsonKendallRoberts::info)));
+               std::string(normal_rule_text(JohnsonKendallRoberts::info)));
     const std::string on_jkr = message(std::type_identity<Jkr>{});
     BOOST_TEST(on_jkr.find("already replaces the elastic force") != std::string::npos);
     BOOST_TEST(on_jkr.find("raise work_of_adhesion") != std::string::npos);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 using namespace soildem;
 
@@ -50,12 +51,16 @@ BOOST_AUTO_TEST_CASE(table2_combinations_are_the_papers) {
 }
 
 BOOST_AUTO_TEST_CASE(rules_are_the_papers_and_one_table) {
-    // Section 1 and Table 2: Mindlin-Deresiewicz and JKR only with the Hertzian normal model.
+    // Section 1 and Tables 1-2: Mindlin-Deresiewicz only with the Hertzian normal model, JKR with normal models
+    // 2 or 3 (HLS, HSD), EEPA and the hysteretic spring with adhesion with model 2 (HLS).
     std::size_t compiled = 0;
     for_each_choice([&](const ModelChoice& c) {
-        const bool hsd = c.normal == law_id<HertzSpringDashpot>;
-        const bool needs_hsd = c.tangential == law_id<MindlinDeresiewicz> || c.cohesion == law_id<JohnsonKendallRoberts>;
-        BOOST_TEST(broken_rule(c).has_value() == (needs_hsd && !hsd), to_string(c));
+        const bool hsd = c.normal == law_id<HertzSpringDashpot>, hls = c.normal == law_id<HystereticLinearSpring>;
+        const bool refused = (c.tangential == law_id<MindlinDeresiewicz> && !hsd) ||
+                             (c.cohesion == law_id<JohnsonKendallRoberts> && !hsd && !hls) ||
+                             ((c.cohesion == law_id<EdinburghElastoPlasticAdhesion> ||
+                               c.cohesion == law_id<HystereticSpringAdhesion>) && !hls);
+        BOOST_TEST(broken_rule(c).has_value() == refused, to_string(c));
         if (broken_rule(c)) {
             BOOST_CHECK_THROW(dispatch(c, []<class M>() { return M::name(); }), IncompatibleModel);
             return;
@@ -65,12 +70,21 @@ BOOST_AUTO_TEST_CASE(rules_are_the_papers_and_one_table) {
         BOOST_TEST(dispatch(c, []<class M>() { return M::name(); }) == to_string(c));
         BOOST_TEST((parse_combination(to_string(c)) == c), to_string(c));
     });
-    // 3 x 4 x 4 x 3 = 144 choices; on LSD and on HLS, Mindlin (4 cohesions x 3 rolling = 12) and JKR with the
-    // 3 other tangential laws (x 3 rolling = 9) are refused: 21 each, 102 compiled.
-    BOOST_TEST(compiled == 102u);
-    BOOST_TEST(compatibility_rules().size() == 2u);
-    BOOST_TEST(hertz_rule_text(JohnsonKendallRoberts::info).find("requires the Hertzian normal model (HSD)") !=
+    // 3 x 4 x 6 x 3 = 216 choices; compiled: LSD 3 tangential x 3 cohesions, HLS 3 x 6, HSD 4 x 4, each x 3
+    // rolling = (9 + 18 + 16) x 3 = 129.
+    BOOST_TEST(compiled == 129u);
+    BOOST_TEST(compatibility_rules().size() == 4u);
+    BOOST_TEST(normal_rule_text(MindlinDeresiewicz::info).find("requires the Hertzian normal model (HSD)") !=
                std::string::npos);
+    BOOST_TEST(normal_rule_text(JohnsonKendallRoberts::info).find("requires the hysteretic or Hertzian normal model "
+                                                                  "(HLS or HSD)") != std::string::npos);
+    // beyond Table 2: JKR on HLS (2.1.3, 2.2.3), EEPA (2.1.4, 2.2.4), HSCM-adhesion (2.1.5, 2.2.5)
+    std::vector<std::string> ids;
+    for (const auto& row : table1_combinations()) ids.push_back(row.id);
+    BOOST_TEST((ids == std::vector<std::string>{"2.1.3", "2.1.4", "2.1.5", "2.2.3", "2.2.4", "2.2.5"}));
+    BOOST_TEST(paper_combinations().size() == 17u);
+    BOOST_TEST((parse_combination("2.2.4") == ModelChoice{law_id<HystereticLinearSpring>, law_id<CoulombLimit>,
+                                                          law_id<EdinburghElastoPlasticAdhesion>, law_id<NoRolling>}));
 }
 
 BOOST_AUTO_TEST_CASE(every_law_parameter_is_a_field_and_every_field_is_read) {
