@@ -10,7 +10,8 @@ set(SOILDEM_VERIFICATION_SUITES
   rolling
   peer_runs
   registry
-  mindlin)
+  mindlin
+  parallel_bond)
 
 foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   add_executable(verify_${suite} test_${suite}.cpp)
