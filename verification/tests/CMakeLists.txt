@@ -12,7 +12,8 @@ set(SOILDEM_VERIFICATION_SUITES
   registry
   mindlin
   plastic_adhesion
-  jkr)
+  jkr
+  parallel_bond)
 
 foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   add_executable(verify_${suite} test_${suite}.cpp)
