@@ -8,6 +8,9 @@
 //   4. rolling   limited by mu_r N R_r with the same N
 // Each law keeps its own history; the combination's history is just the four side by side.
 // A tangential or rolling history lives only while the bodies touch (overlap, or a JKR neck).
+// A parallel bond in the cohesion slot (LawInfo::parallel) adds nothing here: the contact is normal +
+// tangential + rolling, and the engine applies the bond beside it (`bond`, `form_bond`), at any gap, from its
+// formation to its break, with the bond's own kinematics (ParallelBond::pair_motion).
 // Added cohesion (cohesion/added_cohesion.hpp: a liquid bridge, an extra JKR), the same plain type in every
 // combination, goes on top of step 2: F = F_n + F_a + F_added, and the cap's 2 F_adh becomes
 // 2 (F_adh + F_adh,added); an added JKR neck counts as touching, a bridge across a gap only keeps the pair
@@ -15,6 +18,7 @@
 #pragma once
 
 #include "cohesion/added_cohesion.hpp"
+#include "cohesion/parallel_bond.hpp"
 #include "kinematics.hpp"
 
 #include <algorithm>
@@ -28,6 +32,7 @@ struct Combination {
     using Tangential = TangentialLaw;
     using Cohesion = CohesionLaw;
     using Rolling = RollingLaw;
+    static constexpr bool has_bond = Cohesion::info.parallel;
 
     struct Params {
         typename Normal::Params normal;
@@ -77,7 +82,7 @@ struct Combination {
             out.normal = fn.force + fb.force;
         } else {
             fn = Normal::force(p.normal, h.normal, k);
-            fa = Cohesion::force(p.cohesion, h.cohesion, k);
+            if constexpr (!has_bond) fa = Cohesion::force(p.cohesion, h.cohesion, k);
             out.normal = fn.force + fa.force + fb.force;
         }
         out.touching = fn.contact || fa.contact || fb_contact;
@@ -91,6 +96,19 @@ struct Combination {
         out.tangential = Tangential::force(p.tangential, h.tangential, k, load);
         out.rolling_moment = Rolling::moment(p.rolling, h.rolling, k, load);
         return out;
+    }
+
+    // ---- a parallel bond (has_bond only) -------------------------------------------------------------
+    static bool bonded(const History& h) {
+        if constexpr (has_bond) return h.cohesion.bonded;
+        else return false;
+    }
+    static void form_bond(History& h, const Kinematics& k) {
+        if constexpr (has_bond) Cohesion::form(h.cohesion, k);
+    }
+    static BondForce bond(const Params& p, History& h, const ParallelBond::Motion& m) {
+        if constexpr (has_bond) return Cohesion::force(p.cohesion, h.cohesion, m.k, m.twist_rate, m.spin_n);
+        else return {};
     }
 };
 

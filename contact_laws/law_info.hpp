@@ -35,6 +35,8 @@ struct LawInfo {
     bool replaces_normal = false;  ///< cohesion: computes the whole normal force (elastic, adhesive, dissipative)
                                    ///< from the normal law's parameters and history (JKR, EEPA), so an added
                                    ///< JKR cannot act on the same contact
+    bool parallel = false;         ///< cohesion: a bond beside the contact (its own force and moments, at any gap,
+                                   ///< from its formation to its break), applied by the engine, not by force()
     const char* why = "";          ///< the reason behind `needs`, quoted by the rule
     bool is_none = false;          ///< the empty law of its slot ("none")
 };

@@ -12,6 +12,7 @@
 #include "cohesion/jkr.hpp"
 #include "cohesion/linear_cohesion.hpp"
 #include "cohesion/no_cohesion.hpp"
+#include "cohesion/parallel_bond.hpp"
 #include "normal/hertz_spring_dashpot.hpp"
 #include "normal/hysteretic_linear_spring.hpp"
 #include "normal/linear_spring_dashpot.hpp"
@@ -43,8 +44,9 @@ using CohesionLaws = LawList<NoCohesion,             // 0
                              ConstantCohesion,       // 1  (Table 2 only)
                              LinearCohesion,         // 2  (3.1)
                              JohnsonKendallRoberts,  // 3  (3.3)
-                             EdinburghElastoPlasticAdhesion,  // 4  (3.4; beyond Table 2)
-                             HystereticSpringAdhesion>;       // 5  (3.5; beyond Table 2)
+                             ParallelBond,           // 4  (3.2; beyond Table 2)
+                             EdinburghElastoPlasticAdhesion,  // 5  (3.4; beyond Table 2)
+                             HystereticSpringAdhesion>;       // 6  (3.5; beyond Table 2)
 using RollingLaws = LawList<NoRolling,               // none
                             ConstantMomentRolling,   // A
                             ElasticPlasticRolling>;  // C

@@ -50,6 +50,15 @@ struct InteractionSpec {
     double adhesion_stiffness_ratio = 0.0;
     double plastic_overlap_range = 0.0;
     double pull_off_force = 0.0;
+    // parallel bond (cohesion/parallel_bond.hpp)
+    double bond_radius_multiplier = 1.0;
+    double bond_normal_stiffness = 0.0;
+    double bond_shear_stiffness = 0.0;
+    double bond_tensile_strength = 1e4;
+    double bond_shear_strength = 1e4;
+    double bond_moment_factor = 1.0;
+    bool bond_compression_breaks = false;
+    double bond_formation_gap = 0.0;
     double rolling_friction = 0.0;
     double rolling_damping_ratio = 1.0;
     // Added cohesion (cohesion/added_cohesion.hpp), on top of the combination's own cohesion; 0 = off.

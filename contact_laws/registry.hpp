@@ -89,7 +89,7 @@ const std::vector<PaperCombination>& paper_combinations();
 
 /// The combinations the seed's Table 1 allows beyond Table 2 (JKR on HLS, EEPA, HSCM-adhesion, ...): every
 /// compatible choice of Table 1 laws, none slot empty, no rolling, that Table 2 does not list; ids in the same
-/// scheme (cohesion digits 4 EEPA, 5 HSCM-adhesion: the position in laws.hpp).
+/// scheme (cohesion digits 4 bond, 5 EEPA, 6 HSCM-adhesion: the position in laws.hpp).
 const std::vector<PaperCombination>& table1_combinations();
 
 /// The id of a choice without rolling ("3.2.3", "2.2.4"), or "" if it is in neither table.

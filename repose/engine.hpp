@@ -9,6 +9,7 @@
 
 #include "particles.hpp"
 
+#include "contact_laws/cohesion/parallel_bond.hpp"
 #include "contact_laws/material.hpp"
 
 #include <algorithm>
@@ -107,6 +108,33 @@ public:
         p_.x[i] = x;
         p_.v[i] = v;
         restart(i);
+    }
+
+    /// Forms a parallel bond (a model whose cohesion is one) between every pair of live particles closer than
+    /// `gap` [m], with zero force; returns how many formed. No bond forms with a wall.
+    std::size_t form_bonds(double gap) {
+        std::size_t formed = 0;
+        if constexpr (Model::has_bond) {
+            for (std::size_t k = 0; k < pair_i_.size(); ++k) {
+                const int i = pair_i_[k], j = pair_j_[k];
+                if (!p_.alive[i] || !p_.alive[j]) continue;
+                const Vec3 d = p_.x[j] - p_.x[i];
+                const double dist = d.norm();
+                if (p_.radius[i] + p_.radius[j] - dist < -gap) continue;
+                Kinematics kin;
+                kin.n = d / dist;
+                const bool before = Model::bonded(hist_[k]);
+                Model::form_bond(hist_[k], kin);
+                formed += !before && Model::bonded(hist_[k]);
+            }
+        }
+        return formed;
+    }
+    /// Parallel bonds that hold now.
+    std::size_t bonds_intact() const {
+        std::size_t n = 0;
+        for (const History& h : hist_) n += Model::bonded(h);
+        return n;
     }
 
     /// Kinetic energy of the live particles [J].
@@ -324,7 +352,9 @@ private:
         const Params& prm = pp_[p_.species[i] * species_ + p_.species[j]];
         const double reach = ri + rj + Model::range(prm);
         const double dist2 = d.squaredNorm();
-        if (dist2 >= reach * reach) {
+        bool bonded = false;  // a bonded pair is kept at any gap (it breaks in tension within the range)
+        if constexpr (Model::has_bond) bonded = Model::bonded(hist_[k]);
+        if (dist2 >= reach * reach && !bonded) {
             if (reach_[k]) {
                 hist_[k] = History{};
                 reach_[k] = 0;
@@ -344,6 +374,12 @@ private:
         kin.w_roll = w_rel - w_rel.dot(kin.n) * kin.n;
         kin.dt = dt_;
         const ContactForce c = Model::force(prm, hist_[k], kin);
+        if constexpr (Model::has_bond) {
+            if (bonded) {
+                bond_contact(out, k, i, j, prm, kin, c);
+                return;
+            }
+        }
         if (!c.active) {
             out.active = 0;
             return;
@@ -353,6 +389,31 @@ private:
         const Vec3 lever_t = kin.n.cross(c.tangential);
         out.torque_i = ri * lever_t + c.rolling_moment;
         out.torque_j = rj * lever_t - c.rolling_moment;
+        out.overlap_ratio = kin.s / std::min(ri, rj);
+    }
+
+    /// A bonded pair: the contact's force `c` plus the bond's (contact point mid-gap, lever arms R_i - s/2).
+    void bond_contact(Slot& out, std::size_t k, int i, int j, const Params& prm, const Kinematics& kin, const ContactForce& c) {
+        const double ri = p_.radius[i], rj = p_.radius[j];
+        Vec3 force = Vec3::Zero(), torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
+        if (c.active) {
+            force = -c.normal * kin.n + c.tangential;
+            const Vec3 lever_t = kin.n.cross(c.tangential);
+            torque_i = ri * lever_t + c.rolling_moment;
+            torque_j = rj * lever_t - c.rolling_moment;
+        }
+        const ParallelBond::Motion m = ParallelBond::pair_motion(p_.x[i], p_.v[i], p_.w[i], ri, p_.x[j], p_.v[j], p_.w[j], rj, dt_);
+        const BondForce b = Model::bond(prm, hist_[k], m);
+        if (b.bonded) {
+            force += -b.normal * m.k.n + b.tangential;
+            const Vec3 lever_b = m.k.n.cross(b.tangential);
+            torque_i += m.lever_1 * lever_b + b.moment;
+            torque_j += m.lever_2 * lever_b - b.moment;
+        }
+        out.active = c.active || b.bonded;
+        out.force = force;
+        out.torque_i = torque_i;
+        out.torque_j = torque_j;
         out.overlap_ratio = kin.s / std::min(ri, rj);
     }
 

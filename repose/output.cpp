@@ -34,6 +34,10 @@ nlohmann::json result_json(const ReposeResult& r) {
     j["fill_coordination"] = r.packing.coordination;
     j["fill_order_q6"] = r.packing.order_q6;
     j["fill_peak_overlap_fraction"] = r.fill_peak_overlap_fraction;
+    if (r.bonds_formed >= 0) {
+        j["bonds_formed"] = r.bonds_formed;
+        j["bonds_intact"] = r.bonds_intact;
+    }
     j["fill_time_s"] = r.fill_time;
     j["fill_settle_time_s"] = r.fill_settle_time;
     j["lift_time_s"] = r.lift_time;

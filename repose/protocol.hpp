@@ -336,6 +336,8 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
             }
         res.packing = measure_packing(res.fill_position, res.fill_radius, cfg.particle.density, r_cyl, pr.fill_height, d_mean);
     }
+    // a parallel bond forms between the settled fill's touching (or near) particles, before the lift
+    if constexpr (Model::has_bond) res.bonds_formed = static_cast<long>(engine.form_bonds(cfg.particle_particle.bond_formation_gap));
     if (cfg.numerics.benchmark_steps > 0) {
         const auto t0 = clock::now();
         const double work0 = engine.particle_steps();
@@ -377,6 +379,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
 
     // 3. settle the heap and measure it
     res.final_settled = settle_heap(res.final_settle_time);
+    if constexpr (Model::has_bond) res.bonds_intact = static_cast<long>(engine.bonds_intact());
 
     const Particles& p = engine.particles();
     for (std::size_t i = 0; i < p.size(); ++i) {

@@ -29,6 +29,8 @@ struct ReposeResult {
     double fill_settle_time = 0, lift_time = 0, final_settle_time = 0;  ///< [s] simulated, per stage
     double fill_peak_overlap_fraction = 0;  ///< largest overlap / radius during the fill's first stage (impacts)
     PackingMeasurement packing;           ///< the settled, trimmed fill before the lift
+    long bonds_formed = -1, bonds_intact = -1;  ///< parallel bonds formed after the fill and holding at the end
+                                                ///< (-1: the model has none)
     std::vector<double> settle_time, settle_height;  ///< H [m] every 10 ms of the final settle, from its start [s]
     bool fill_settled = false, final_settled = false;  ///< kinetic-energy threshold reached in time
     int threads = 1;

@@ -25,7 +25,9 @@ refused() {  # refused PATTERN ARGS...: soildem exits non-zero, stdout empty, on
 in_range() { awk -v x="$1" -v lo="$2" -v hi="$3" 'BEGIN { exit !(x >= lo && x <= hi) }'; }
 json_value() { sed -n "s/^ *\"$1\": *\([^,]*\),\{0,1\}$/\1/p" "$2"; }
 
-check "laws lists 17 combinations" bash -c "'$soildem' laws | grep -cE '^  [123]\.[123]\.[123] ' | grep -qx 17"
+check "laws lists 17 combinations" bash -c "'$soildem' laws | sed -n '/^combinations (/,/^combinations the seed/p' | grep -cE '^  [123]\.[0-9]\.[0-9] ' | grep -qx 17"
+check "laws lists 9 beyond Table 2" bash -c "'$soildem' laws | sed -n '/^combinations the seed/,/^compatibility/p' | grep -cE '^  [123]\.[0-9]\.[0-9] ' | grep -qx 9"
+check "laws: every Table 1 model implemented" bash -c "! '$soildem' laws | grep -q 'not yet implemented'"
 check "laws lists the rules" bash -c "'$soildem' laws | grep -q 'requires the Hertzian normal model'"
 check "laws --json" bash -c "'$soildem' laws --json | grep -q '\"3.3.3\"'"
 
@@ -46,7 +48,13 @@ check "collide --series" "$soildem" collide --series "$tmp/s.csv"
 check "series CSV" bash -c "head -1 '$tmp/s.csv' | grep -q '^t_s,overlap_m,normal_force_N' && [[ \$(wc -l <'$tmp/s.csv') -gt 100 ]] && [[ ! -e '$tmp/s.csv.tmp' ]]"
 
 check "refuses LSD-mindlin with the rule" refused "Mindlin-Deresiewicz (mindlin) tangential requires the Hertzian" collide --normal LSD --tangential mindlin
-check "refuses HLS-JKR with the rule" refused "Johnson-Kendall-Roberts (JKR) cohesion requires the Hertzian" collide --combo HLS-coulomb-JKR
+check "refuses LSD-JKR with the rule" refused "Johnson-Kendall-Roberts (JKR) cohesion requires the hysteretic or Hertzian" collide --combo LSD-coulomb-JKR
+check "refuses HSD-EEPA with the rule" refused "(EEPA) cohesion requires the hysteretic normal model (HLS)" collide --combo HSD-coulomb-EEPA
+check "collide JKR on HLS (2.2.3)" "$soildem" collide --combo 2.2.3 --work-of-adhesion 0.2 --speed 0.5 --json
+check "collide EEPA" "$soildem" collide --normal HLS --tangential coulomb --cohesion EEPA --work-of-adhesion 1 --json
+check "collide HSCM-adhesion" "$soildem" collide --combo HLS-linear-HSCM-adhesion --adhesion-stiffness-ratio 0.2 --json
+check "collide bond breaks" bash -c "'$soildem' collide --combo 3.2.4 --bond-formation-gap 1e-5 --bond-tensile-strength 100 --speed 0.5 --json | grep -q '\"stuck\": false'"
+check "force-curve EEPA" "$soildem" force-curve --combo 2.2.5 --work-of-adhesion 1 --out "$tmp/eepa.csv" --png "$tmp/eepa.png"
 check "refuses poisson 0.6" refused "poisson" collide --poisson 0.6
 check "refuses young -1" refused "young" collide --young -1
 check "refuses radius 0" refused "radius" collide --radius 0

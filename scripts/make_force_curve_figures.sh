@@ -18,6 +18,19 @@ mkdir -p "$out"
 "$soildem" force-curve --combo HSD-coulomb-JKR --work-of-adhesion 9.5 --max-overlap 2e-4 --unload-to 0.5 \
   --png "$out/force_curve_jkr.png"
 
+# JKR on HLS (2.2.3, Table 1 only): the Walton-Braun loop with JKR's snap-in, neck and pull-off laid on it.
+"$soildem" force-curve --combo 2.2.3 --work-of-adhesion 9.5 --max-overlap 4e-5 --unload-to 0.5 \
+  --png "$out/force_curve_jkr_hls.png"
+
+# EEPA (2.2.5; n = X = 3/2, lambda_p from eps = 0.5, Table 3's w = 9.5 J/m^2 as Morrissey's surface energy):
+# Hertzian loading, the k2 unloading line, the adhesive branch whose pull-off grows with the plastic area.
+"$soildem" force-curve --combo 2.2.5 --work-of-adhesion 9.5 --max-overlap 2e-4 --unload-to 0.4 \
+  --png "$out/force_curve_eepa.png"
+
+# HSCM-adhesion (2.2.6; Luding's -kc s branch, kc = 0.3 K1, constant K2 = K1/eps^2).
+"$soildem" force-curve --combo 2.2.6 --adhesion-stiffness-ratio 0.3 --max-overlap 2e-4 --unload-to 0.4 \
+  --png "$out/force_curve_hscm_adhesion.png"
+
 # LSD with linear cohesion (k_a 0.2, delta_a 50 um), driven at 0.1 m/s so the dashpot's loop shows.
 "$soildem" force-curve --normal LSD --tangential none --cohesion linear --stiffness-fraction 0.2 \
   --adhesive-distance 5e-5 --max-overlap 1e-4 --unload-to 0.5 --speed 0.1 \

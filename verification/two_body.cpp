@@ -103,6 +103,7 @@ TwoBodyResult run_model(const TwoBodySetup& setup) {
     long force_steps = 0;
     const double bound = 0.5 * (b ? std::min(a.radius, b->radius) : a.radius);
 
+    bool bond_formed = false;  // a parallel bond forms once, when the spheres first come within bond_formation_gap
     long step = 0;
     for (; step < max_steps; ++step) {
         // velocity Verlet: half kick, drift, forces, half kick
@@ -136,7 +137,14 @@ TwoBodyResult run_model(const TwoBodySetup& setup) {
         k.w_roll = w_rel - w_rel.dot(f.n) * f.n;
         k.dt = dt;
 
-        const bool in_reach = f.s > -Model::range(params) - 1e-12;
+        if constexpr (Model::has_bond) {
+            if (b && !bond_formed && f.s >= -setup.spec.bond_formation_gap) {
+                Model::form_bond(history, k);
+                bond_formed = true;
+            }
+        }
+        const bool bonded = Model::bonded(history);
+        const bool in_reach = bonded || f.s > -Model::range(params) - 1e-12;
         ContactForce c = in_reach ? Model::force(params, history, k) : ContactForce{};
         if (!in_reach) history = {};
 
@@ -145,6 +153,24 @@ TwoBodyResult run_model(const TwoBodySetup& setup) {
         if (b) {
             force_b = -force_a;
             torque_b = lever_b.cross(c.tangential) - c.rolling_moment;
+        }
+        if constexpr (Model::has_bond) {
+            if (bonded && b) {  // the bond beside the contact, at its own contact point mid-gap
+                const ParallelBond::Motion m =
+                    ParallelBond::pair_motion(a.position, a.velocity, a.spin, a.radius, b->position, b->velocity, b->spin,
+                                              b->radius, dt);
+                const BondForce bf = Model::bond(params, history, m);
+                if (bf.bonded) {
+                    const Vec3 fa = -bf.normal * m.k.n + bf.tangential, lever = m.k.n.cross(bf.tangential);
+                    force_a += fa;
+                    force_b -= fa;
+                    torque_a += m.lever_1 * lever + bf.moment;
+                    torque_b += m.lever_2 * lever - bf.moment;
+                    c.normal += bf.normal;
+                    c.active = true;
+                }
+                r.bond_broke = r.bond_broke || bf.broke_now;
+            }
         }
         a.velocity += 0.5 * dt * (force_a / ma + setup.gravity);
         a.spin += 0.5 * dt * torque_a / ia;

@@ -57,6 +57,7 @@ struct TwoBodyResult {
     double rebound_spin = 0;       ///< body 1's spin after, about t x n (positive: friction rolled it forward) [rad/s]
     double residual_overlap = 0;   ///< overlap when the normal force last vanished [m]
     bool stuck = false;            ///< still in contact when the run ended
+    bool bond_broke = false;       ///< a parallel bond formed at the start and broke
     double energy_before = 0, energy_after = 0;  ///< kinetic (translation + rotation) [J]
     double dt = 0;
     long steps = 0;

@@ -87,8 +87,9 @@ struct ParallelBond {
     static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "bond", .description = "parallel bond (Potyondy-Cundall)",
         .source = "Potyondy & Cundall 2004",
         .parameters = "bond_radius_multiplier bond_normal_stiffness bond_shear_stiffness bond_tensile_strength "
-                      "bond_shear_strength bond_moment_factor bond_compression_breaks",
-        .strength = "bond_tensile_strength", .table1 = "3.2", .table2 = false};
+                      "bond_shear_strength bond_moment_factor bond_compression_breaks bond_formation_gap",
+        .strength = "bond_tensile_strength", .table1 = "3.2", .table2 = false, .needs = kHertzianFamily,
+        .parallel = true, .why = "Table 1's parallel bond model (HMB) is Hertz-Mindlin with bonding"};
 
     struct Params {
         double radius = 0;       ///< R_b [m]
@@ -104,6 +105,7 @@ struct ParallelBond {
         double shear_strength = kInfinity;    ///< tau_c [Pa]
         double moment_factor = 1;             ///< beta
         bool compression_breaks = false;
+        double formation_gap = 0;             ///< bonds form across gaps up to this [m]
     };
 
     struct History {
@@ -164,13 +166,34 @@ struct ParallelBond {
         return p;
     }
 
+    /// The bond of one pair from the interaction's fields (parameters.cpp): R1, R2 from the pair's sizes;
+    /// k_n = 0 means E_b/(R1 + R2) with E_b = 2/(1/E1 + 1/E2) (Potyondy & Cundall's k_n = E/L for a beam of
+    /// length L = R1 + R2 of the particles' modulus), k_s = 0 means k_n/2.5 (Kratos DEM's default ratio).
+    /// Walls get a bond's parameters but no bond forms with a wall (the engine bonds particle pairs only).
+    static Params make(const PairMaterial& m, const PairGeometry& g, const InteractionSpec& spec) {
+        const double r1 = 0.5 * g.size_1, r2 = 0.5 * g.size_2;
+        const double e_b = 2 / (1 / m.young_1 + 1 / m.young_2);
+        BondSpec b;
+        b.radius_multiplier = spec.bond_radius_multiplier;
+        b.normal_stiffness = spec.bond_normal_stiffness > 0 ? spec.bond_normal_stiffness : e_b / (r1 + r2);
+        b.shear_stiffness = spec.bond_shear_stiffness > 0 ? spec.bond_shear_stiffness : b.normal_stiffness / 2.5;
+        b.tensile_strength = spec.bond_tensile_strength;
+        b.shear_strength = spec.bond_shear_strength;
+        b.moment_factor = spec.bond_moment_factor;
+        b.compression_breaks = spec.bond_compression_breaks;
+        Params p = make_bond(r1, r2, b);
+        p.formation_gap = spec.bond_formation_gap;
+        return p;
+    }
+
     /// How far beyond touching (gap, s < 0) a bond formed at touching still acts [m]: in pure tension
     /// F_n = -k_n A g, and sigma_max = k_n g reaches sigma_c at g = sigma_c/k_n; shear does not enter sigma_max
     /// and bending only adds to it, so no other loading stretches it further (+inf if sigma_c = +inf).
     /// A bond formed at a gap g0 reaches g0 + sigma_c/k_n, and the incremental F_n follows the gap only to the
     /// integration's accuracy: the engine keeps a bonded pair while History::bonded, whatever its gap, and
     /// uses this only to size its neighbour search.
-    static double range(const Params& p) { return p.tensile_strength / p.normal_stiffness; }
+    /// With the formation gap g0 added: the reach of any bond this law forms (g0 + sigma_c/k_n).
+    static double range(const Params& p) { return p.formation_gap + p.tensile_strength / p.normal_stiffness; }
 
     /// Forms the bond with zero force and moment (EDEM / P&C). Does nothing to a bond that exists or broke.
     static void form(History& h, const Kinematics& k) {

@@ -99,6 +99,30 @@ BOOST_AUTO_TEST_CASE(weak_cohesion_makes_a_heap_stronger_a_sagged_column) {
     BOOST_TEST((again.fill_position == sag.fill_position));
 }
 
+BOOST_AUTO_TEST_CASE(parallel_bonds_hold_a_column_or_break_into_a_heap) {
+    // Reduced case, HSD-coulomb-bond, bonds formed between the settled fill's touching particles. A grain's
+    // weight over a bond's section is m g / (pi R^2) = 87 Pa: bonds of 10 Pa break under it and the fill flows
+    // out like a cohesionless one (a heap, most bonds broken); bonds of 1 MPa hold a column a few grains
+    // high many times over (a standing column, none broken).
+    const auto bonded = [](double strength) {
+        ReposeConfig c = test::reduced_case(paper_case("HSD-coulomb-bond"));
+        c.particle_particle.bond_tensile_strength = strength;
+        c.particle_particle.bond_shear_strength = strength;
+        c.protocol.settle_max_time = 0.6;
+        return run_repose(c);
+    };
+    const ReposeResult weak = bonded(10), strong = bonded(1e6);
+    for (const auto* r : {&weak, &strong})
+        BOOST_TEST_MESSAGE(to_string(r->heap.state) << ": bonds formed " << r->bonds_formed << ", intact " << r->bonds_intact
+                                                    << ", H " << r->heap.height * 1e3 << " mm");
+    BOOST_TEST(weak.bonds_formed > 100);
+    BOOST_TEST(strong.bonds_formed == weak.bonds_formed);  // the same fill: the bonds form after it
+    BOOST_TEST(to_string(weak.heap.state) == "heap");
+    BOOST_TEST(weak.bonds_intact < weak.bonds_formed / 2);
+    BOOST_TEST(to_string(strong.heap.state) == "standing_column");
+    BOOST_TEST(strong.bonds_intact == strong.bonds_formed);
+}
+
 BOOST_AUTO_TEST_CASE(bad_fill_fields_are_refused_by_name) {
     auto refused = [](const nlohmann::json& j, const std::string& field) {
         try {

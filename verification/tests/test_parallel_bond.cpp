@@ -20,7 +20,12 @@
 //      dphi = 1e-4 rad (no relative motion): |F_s|, |M_b| keep their size and turn with the pair within
 //      phi dphi (derivation at the test), also about a tilted axis (through pair_motion, at a gap);
 //   6. a cantilever chain of 5 bonded spheres with a tip load, integrated to rest, against the discrete chain's
-//      closed form (derived at the test; not Euler-Bernoulli).
+//      closed form (derived at the test; not Euler-Bernoulli);
+//   7. through the two-body driver (the engine's wiring: HSD-coulomb-bond, the bond formed at the start):
+//      two soil grains moving apart at v0, bond k = k_n A with the defaults k_n = E/(R1 + R2): below
+//      v_c = sqrt(k g_c^2/m*), g_c = sigma_c/k_n, the bond holds; above it breaks in tension and the pair
+//      leaves at sqrt(v0^2 - v_c^2) (energy: the spring's k g_c^2/2 is lost with the bond), within 1 % (the
+//      break lands within one step's travel beyond g_c); the largest tension sigma_c A within k v0 dt below.
 #define BOOST_TEST_MODULE parallel_bond
 #include "common.hpp"
 
@@ -570,4 +575,27 @@ BOOST_AUTO_TEST_CASE(cantilever_chain_of_bonds) {
     BOOST_TEST_MESSAGE("cantilever: clamp bond sigma_max " << s0.normal << " Pa, tau_max " << s0.shear << " Pa");
     const double beam = load * std::pow(2 * kR * (n - 1), 3) / (3 * kKn * 2 * kR * p.inertia);
     BOOST_TEST_MESSAGE("(for scale: an Euler-Bernoulli beam of E = k_n 2R, I, L = 8R would deflect " << beam << " m)");
+}
+
+BOOST_AUTO_TEST_CASE(a_bonded_pair_pulled_apart_breaks_at_its_strength) {
+    const Body grain = soil_grain();
+    InteractionSpec spec;
+    spec.bond_formation_gap = 1e-5;  // the setup starts the pair 1e-4 R apart; the bond forms at the first step
+    const ModelChoice model{law_id<HertzSpringDashpot>, law_id<CoulombLimit>, law_id<ParallelBond>, law_id<NoRolling>};
+    const double m_eff = 0.5 * grain.mass(), k_n = 1.4e6 / (2 * grain.radius);
+    const double k = k_n * M_PI * grain.radius * grain.radius, g_c = spec.bond_tensile_strength / k_n;
+    const double v_c = std::sqrt(k * g_c * g_c / m_eff);
+    BOOST_TEST_MESSAGE("bond spring " << k << " N/m, breaking stretch " << g_c << " m, escape speed " << v_c << " m/s");
+    const TwoBodyResult slow = run_two_body(collision_setup(model, spec, grain, grain, -0.7 * v_c, 0, 0));
+    BOOST_TEST(!slow.bond_broke);
+    BOOST_TEST(slow.stuck);
+    for (double x : {1.2, 2.0, 4.0}) {
+        const TwoBodyResult r = run_two_body(collision_setup(model, spec, grain, grain, -x * v_c, 0, 0));
+        BOOST_TEST(r.bond_broke);
+        check_rel(-r.restitution, std::sqrt(1 - 1 / (x * x)), 1e-2,
+                  "speed after the break / before at " + std::to_string(x) + " v_c");
+        // the last tension before the break is short of sigma_c A by at most one step's stretch, k v dt
+        check_abs(-r.min_normal_force, k * g_c, k * x * v_c * r.dt, "largest bond tension k g_c = sigma_c A [N]");
+        BOOST_TEST(-r.min_normal_force <= k * g_c * (1 + 1e-12));
+    }
 }

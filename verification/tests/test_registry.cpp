@@ -57,6 +57,7 @@ BOOST_AUTO_TEST_CASE(rules_are_the_papers_and_one_table) {
     for_each_choice([&](const ModelChoice& c) {
         const bool hsd = c.normal == law_id<HertzSpringDashpot>, hls = c.normal == law_id<HystereticLinearSpring>;
         const bool refused = (c.tangential == law_id<MindlinDeresiewicz> && !hsd) ||
+                             (c.cohesion == law_id<ParallelBond> && !hsd) ||
                              (c.cohesion == law_id<JohnsonKendallRoberts> && !hsd && !hls) ||
                              ((c.cohesion == law_id<EdinburghElastoPlasticAdhesion> ||
                                c.cohesion == law_id<HystereticSpringAdhesion>) && !hls);
@@ -70,20 +71,21 @@ BOOST_AUTO_TEST_CASE(rules_are_the_papers_and_one_table) {
         BOOST_TEST(dispatch(c, []<class M>() { return M::name(); }) == to_string(c));
         BOOST_TEST((parse_combination(to_string(c)) == c), to_string(c));
     });
-    // 3 x 4 x 6 x 3 = 216 choices; compiled: LSD 3 tangential x 3 cohesions, HLS 3 x 6, HSD 4 x 4, each x 3
-    // rolling = (9 + 18 + 16) x 3 = 129.
-    BOOST_TEST(compiled == 129u);
-    BOOST_TEST(compatibility_rules().size() == 4u);
+    // 3 x 4 x 7 x 3 = 252 choices; compiled: LSD 3 tangential x 3 cohesions, HLS 3 x 6, HSD 4 x 5, each x 3
+    // rolling = (9 + 18 + 20) x 3 = 141.
+    BOOST_TEST(compiled == 141u);
+    BOOST_TEST(compatibility_rules().size() == 5u);
     BOOST_TEST(normal_rule_text(MindlinDeresiewicz::info).find("requires the Hertzian normal model (HSD)") !=
                std::string::npos);
     BOOST_TEST(normal_rule_text(JohnsonKendallRoberts::info).find("requires the hysteretic or Hertzian normal model "
                                                                   "(HLS or HSD)") != std::string::npos);
-    // beyond Table 2: JKR on HLS (2.1.3, 2.2.3), EEPA (2.1.4, 2.2.4), HSCM-adhesion (2.1.5, 2.2.5)
+    // beyond Table 2: JKR on HLS (2.1.3, 2.2.3), parallel bond on HSD (3.x.4), EEPA (2.1.5, 2.2.5),
+    // HSCM-adhesion (2.1.6, 2.2.6)
     std::vector<std::string> ids;
     for (const auto& row : table1_combinations()) ids.push_back(row.id);
-    BOOST_TEST((ids == std::vector<std::string>{"2.1.3", "2.1.4", "2.1.5", "2.2.3", "2.2.4", "2.2.5"}));
+    BOOST_TEST((ids == std::vector<std::string>{"2.1.3", "2.1.5", "2.1.6", "2.2.3", "2.2.5", "2.2.6", "3.1.4", "3.2.4", "3.3.4"}));
     BOOST_TEST(paper_combinations().size() == 17u);
-    BOOST_TEST((parse_combination("2.2.4") == ModelChoice{law_id<HystereticLinearSpring>, law_id<CoulombLimit>,
+    BOOST_TEST((parse_combination("2.2.5") == ModelChoice{law_id<HystereticLinearSpring>, law_id<CoulombLimit>,
                                                           law_id<EdinburghElastoPlasticAdhesion>, law_id<NoRolling>}));
 }
 
