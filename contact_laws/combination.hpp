@@ -41,11 +41,11 @@ struct Combination {
         typename Rolling::Params rolling;
         AddedCohesion::Params added;
     };
-    struct History {
-        typename Normal::History normal;
-        typename Tangential::History tangential;
-        typename Cohesion::History cohesion;
-        typename Rolling::History rolling;
+    struct History {  // an empty law history (HSD, Coulomb, constant, ...) takes no space
+        [[no_unique_address]] typename Normal::History normal;
+        [[no_unique_address]] typename Tangential::History tangential;
+        [[no_unique_address]] typename Cohesion::History cohesion;
+        [[no_unique_address]] typename Rolling::History rolling;
         AddedCohesion::History added;
     };
 

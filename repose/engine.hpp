@@ -344,8 +344,7 @@ private:
     // `flatten`: inline the whole law and Eigen's small-vector algebra into the loop body; GCC otherwise
     // stops inlining in the files that compile many models at once, which halves the speed.
     /// One pair's contact, written to its slot (pure with respect to everything but the pair's history).
-    [[gnu::flatten]] void pair_contact(std::size_t k) {
-        Slot& out = slot_[k];
+    [[gnu::flatten]] void pair_contact(std::size_t k, Slot& out) {
         const int i = pair_i_[k], j = pair_j_[k];
         const Vec3 d = p_.x[j] - p_.x[i];
         const double ri = p_.radius[i], rj = p_.radius[j];
@@ -456,8 +455,7 @@ private:
             p_.torque[i].setZero();
         }
         double worst = 0;
-        auto gather = [&](std::ptrdiff_t k) {  // fixed pair order: the sums are deterministic
-            const Slot& s = slot_[k];
+        auto gather = [&](std::ptrdiff_t k, const Slot& s) {  // fixed pair order: the sums are deterministic
             if (!s.active) return;
             const int i = pair_i_[k], j = pair_j_[k];
             p_.f[i] += s.force;
@@ -467,14 +465,16 @@ private:
             worst = std::max(worst, s.overlap_ratio);
         };
         if (threads() == 1) {
-            for (std::ptrdiff_t k = 0; k < m; ++k) {  // same arithmetic, same order, one pass
-                pair_contact(static_cast<std::size_t>(k));
-                gather(k);
+            for (std::ptrdiff_t k = 0; k < m; ++k) {  // same arithmetic, same order, one pass, no stored slot
+                Slot s;
+                pair_contact(static_cast<std::size_t>(k), s);
+                gather(k, s);
+                slot_[k].active = s.active;  // contacts() counts them
             }
         } else {
 #pragma omp parallel for schedule(static)
-            for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k));
-            for (std::ptrdiff_t k = 0; k < m; ++k) gather(k);
+            for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k), slot_[k]);
+            for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
         // cheap bounds first: most particles are nowhere near a wall
