@@ -24,6 +24,7 @@ ReposeConfig baseline_config(const std::string& config, const std::string& combo
         base.model = parse_combination(combo);
         if (combo.find('+') == std::string::npos) base.model.rolling = rolling;  // keep the file's rolling choice
     }
+    base = resolve_law_values(base);  // the scenario's values for the baseline's cohesion law
     validate(base);
     return base;
 }

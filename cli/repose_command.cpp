@@ -62,6 +62,7 @@ void run(const ReposeOptions& o) {
     cfg.seed = o.seed;
     if (o.threads >= 0) cfg.numerics.threads = o.threads;
     if (o.benchmark_steps >= 0) cfg.numerics.benchmark_steps = o.benchmark_steps;
+    cfg = resolve_law_values(cfg);  // the scenario's values for this cohesion law (per_cohesion_law)
     validate(cfg);
     // refuse to start a run whose files could not be written
     const std::filesystem::path out(o.out);
@@ -95,7 +96,10 @@ void run(const ReposeOptions& o) {
         print_json(figures);
         return;
     }
-    std::cout << "combination            " << to_string(cfg.model) << " (paper id " << paper_id(cfg.model) << ")\n";
+    const std::string id = combination_id(cfg.model);
+    std::cout << "combination            " << to_string(cfg.model)
+              << (id.empty() ? std::string(" (in neither of the seed's tables)")
+                  : paper_id(cfg.model).empty() ? " (id " + id + ", Table 1, not in Table 2)" : " (paper id " + id + ")") << "\n";
     for (const auto& [key, value] : figures.items()) {
         std::string v = value.is_number_float() ? format_number(value.get<double>()) : value.dump();
         std::printf("%-22s %s\n", key.c_str(), v.c_str());

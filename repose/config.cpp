@@ -219,13 +219,31 @@ ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
                 rest.erase("progress");
             }
             read_fields(rest, c.numerics, kNumericsFields, key);
+        } else if (key == "per_cohesion_law") {
+            if (!value.is_object()) throw InvalidParameter("per_cohesion_law must be a JSON object {\"LAW\": {field: value}}");
+            for (const auto& [law_name, fields] : value.items()) {
+                const CohesionId law = parse_law<Slot::Cohesion>(law_name);
+                const std::string where = "per_cohesion_law." + law_name;
+                if (!fields.is_object()) throw InvalidParameter(where + " must be a JSON object of particle_particle fields");
+                for (const auto& [field, v] : fields.items()) {
+                    (void)v;
+                    if (find_interaction_field(field) && !reads(info(law), field))
+                        throw InvalidParameter(where + "." + field + ": the " + std::string(info(law).name) +
+                                               " law does not read this field (it reads: " + info(law).parameters + ")");
+                }
+                InteractionSpec check = c.particle_particle;
+                read_fields(fields, check, interaction_fields(), where);  // unknown fields and wrong types refused here
+                nlohmann::json& merged = c.per_cohesion_law[info(law).name];
+                if (!merged.is_object()) merged = nlohmann::json::object();
+                merged.update(fields);
+            }
         } else if (key == "comment" || key == "description" || key == "source") {
             // free text, kept in the stored parameters
         } else {
             throw InvalidParameter("unknown configuration key '" + key +
                                    "' (allowed: combo, rolling, seed, particle, cylinder_wall, base_wall, "
                                    "particle_particle, particle_cylinder, particle_base, all_contacts, geometry, "
-                                   "protocol, numerics, comment)");
+                                   "protocol, numerics, per_cohesion_law, comment)");
         }
     }
     validate(c);
@@ -251,7 +269,15 @@ nlohmann::json to_json(const ReposeConfig& c) {
     n["progress"] = c.numerics.progress;
     n["benchmark_steps"] = c.numerics.benchmark_steps;
     j["numerics"] = n;
+    if (!c.per_cohesion_law.empty()) j["per_cohesion_law"] = c.per_cohesion_law;  // an unresolved base only
     return j;
+}
+
+ReposeConfig resolve_law_values(ReposeConfig c) {
+    if (const auto it = c.per_cohesion_law.find(info(c.model.cohesion).name); it != c.per_cohesion_law.end())
+        read_fields(it->second, c.particle_particle, interaction_fields(), "per_cohesion_law." + it->first);
+    c.per_cohesion_law.clear();
+    return c;
 }
 
 ReposeConfig load_config(const std::string& path, ReposeConfig base) {
@@ -272,6 +298,11 @@ void validate(const ReposeConfig& c) {
     validate(c.cylinder_wall, "cylinder_wall");
     validate(c.base_wall, "base_wall");
     validate(c.particle_particle, "particle_particle");
+    for (const auto& [law, fields] : c.per_cohesion_law) {  // each law's values on top of particle_particle
+        InteractionSpec s = c.particle_particle;
+        read_fields(fields, s, interaction_fields(), "per_cohesion_law." + law);
+        validate(s, "per_cohesion_law." + law);
+    }
     validate(c.particle_cylinder, "particle_cylinder");
     validate(c.particle_base, "particle_base");
     const Geometry& g = c.geometry;

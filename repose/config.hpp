@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 
 namespace soildem {
@@ -87,9 +88,18 @@ struct ReposeConfig {
     Protocol protocol;
     Numerics numerics;
     unsigned long seed = 1;
+    /// A scenario's values for one cohesion law (JSON "per_cohesion_law": {"HSCM-adhesion":
+    /// {"adhesion_stiffness_ratio": 0.5}}): particle_particle fields that law reads, applied only to a run whose
+    /// cohesion law it is (resolve_law_values), so the choices made for one law leave the others' runs, and
+    /// their stored parameters, unchanged. Keyed by the law's name; empty in a resolved configuration.
+    std::map<std::string, nlohmann::json> per_cohesion_law;
 
     ReposeConfig();
 };
+
+/// The configuration of a run: the per_cohesion_law values of its cohesion law written into particle_particle,
+/// the table emptied (to_json then writes the run's parameters as it did before the table existed).
+ReposeConfig resolve_law_values(ReposeConfig);
 
 /// Validates every field; throws InvalidParameter naming the field, its value and the allowed range.
 void validate(const ReposeConfig&);

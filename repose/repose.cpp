@@ -26,6 +26,7 @@ double protocol_time_bound(const ReposeConfig& c) {
 }
 
 ReposeResult run_repose(const ReposeConfig& cfg, const ProgressFn& progress) {
+    if (!cfg.per_cohesion_law.empty()) return run_repose(resolve_law_values(cfg), progress);  // a scenario's base
     validate(cfg);
     double dt = automatic_time_step(cfg);
     if (cfg.numerics.dt > 0) {
