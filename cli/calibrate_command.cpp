@@ -5,6 +5,7 @@
 #include "common.hpp"
 
 #include "soils/src/calibrate.hpp"
+#include "soils/src/sweep.hpp"
 
 #include <chrono>
 #include <memory>
@@ -18,6 +19,7 @@ namespace soildem::cli {
 void add_calibrate_command(CLI::App& app) {
     struct Options {
         std::string config, out = "calibration", measured = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table4_measured.csv";
+        std::string combos = "all+table1";
         int jobs = 2;
         unsigned long seed = 1;
     };
@@ -26,14 +28,15 @@ void add_calibrate_command(CLI::App& app) {
     cmd->add_option("--config", o->config, "JSON scenario (e.g. soils/scenarios/table3_with_choices.json)");
     cmd->add_option("--out", o->out, "output folder (calibration.md, calibration.csv)")->capture_default_str();
     cmd->add_option("--measured", o->measured, "measured cells (Table 4 format)")->capture_default_str();
+    cmd->add_option("--combos", o->combos, "combinations as for sweep: all (the 17), table1 (the nine of Table 1 not in "
+                    "Table 2), all+table1, or a comma-separated list")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "runs at a time")->capture_default_str();
     cmd->add_option("--seed", o->seed, "seed of every run")->capture_default_str();
     cmd->callback([o] {
         ReposeConfig base;
         if (!o->config.empty()) base = load_config(o->config);
         require(o->jobs >= 1 && o->jobs <= 64, "jobs", o->jobs, "[1, 64]");
-        std::vector<ModelChoice> all;
-        for (const auto& row : paper_combinations()) all.push_back(row.choice);
+        const std::vector<ModelChoice> all = parse_combination_list(o->combos);
         const auto t0 = std::chrono::steady_clock::now();
         const auto curves = calibration_curves(base, all, o->seed, o->jobs);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -82,7 +82,7 @@ void add_report_command(CLI::App& app) {
     cmd->callback([o] { report(*o, "soildem report --sweep " + o->sweep + " --out " + o->out, 0); });
 
     auto r = std::make_shared<ReproduceOptions>();
-    CLI::App* rep = app.add_subcommand("reproduce", "Sweep both scenarios (soils/scenarios/) and write their reports into paper/");
+    CLI::App* rep = app.add_subcommand("reproduce", "Sweep both scenarios (soils/scenarios/; the 17 and the nine of Table 1 not in Table 2) and write their reports into paper/");
     rep->add_option("--out", r->out, "report folder (one subfolder per scenario)")->capture_default_str();
     rep->add_option("--seeds", r->seeds, "seeds per combination")->capture_default_str();
     rep->add_option("--jobs", r->jobs, "runs at a time")->capture_default_str();
@@ -100,8 +100,7 @@ void add_report_command(CLI::App& app) {
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
             const std::string sweep_dir = r->out + "/" + scenario + "/sweep";
             const auto t0 = std::chrono::steady_clock::now();
-            std::vector<ModelChoice> all;
-            for (const auto& row : paper_combinations()) all.push_back(row.choice);
+            const std::vector<ModelChoice> all = parse_combination_list("all+table1");  // the 17, then the nine
             const bool tty = isatty(fileno(stderr));
             const SweepOutcome done = run_sweep(load_config(config), plan_sweep(all, r->seeds), sweep_dir, r->resume, r->jobs,
                       [&](const SweepProgress& p) {
@@ -143,8 +142,7 @@ void add_report_command(CLI::App& app) {
         if (r->calibration) {  // beyond the paper: the cohesion value each combination needs, scenario B
             const std::string scenario = "table3_with_choices";
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
-            std::vector<ModelChoice> all;
-            for (const auto& row : paper_combinations()) all.push_back(row.choice);
+            const std::vector<ModelChoice> all = parse_combination_list("all+table1");  // the 17, then the nine
             std::fprintf(stderr, "[calibration] %zu combinations x 5 cohesion values ...\n", all.size());
             const auto t0 = std::chrono::steady_clock::now();
             const auto curves = calibration_curves(load_config(config), all, 1, r->jobs);

@@ -10,7 +10,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 namespace soildem::cli {
 
@@ -22,24 +21,10 @@ struct SweepOptions {
     bool resume = false, json = false, quiet = false;
 };
 
-std::vector<ModelChoice> parse_list(const std::string& text) {
-    std::vector<ModelChoice> models;
-    if (text == "all") {
-        for (const auto& row : paper_combinations()) models.push_back(row.choice);
-        return models;
-    }
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ','))
-        if (!item.empty()) models.push_back(parse_combination(item, true));
-    if (models.empty()) throw InvalidParameter("--combos is empty (give 'all' or a comma-separated list)");
-    return models;
-}
-
 void run(const SweepOptions& o) {
     ReposeConfig base;
     if (!o.config.empty()) base = load_config(o.config);
-    const std::vector<SweepRun> plan = plan_sweep(parse_list(o.combos), o.seeds, parse_shard(o.shard));
+    const std::vector<SweepRun> plan = plan_sweep(parse_combination_list(o.combos), o.seeds, parse_shard(o.shard));
     const bool tty = isatty(fileno(stderr));
     auto bar = [&](const SweepProgress& p) {
         if (o.quiet || o.json) return;
@@ -77,7 +62,7 @@ void run(const SweepOptions& o) {
 void add_sweep_command(CLI::App& app) {
     auto o = std::make_shared<SweepOptions>();
     CLI::App* cmd = app.add_subcommand("sweep", "Repose test for many combinations x seeds (resumable, shardable)");
-    cmd->add_option("--combos", o->combos, "'all' (the 17) or a comma-separated list of names/ids")->capture_default_str();
+    cmd->add_option("--combos", o->combos, "'all' (the 17 of Table 2), 'table1' (the nine of Table 1 not in Table 2), 'all+table1', or a comma-separated list of these and names/ids")->capture_default_str();
     cmd->add_option("--seeds", o->seeds, "seeds per combination (1..N)")->capture_default_str();
     cmd->add_option("--config", o->config, "JSON parameter file (the scenario)");
     cmd->add_option("--out", o->out, "output folder (runs go to OUT/runs/)")->capture_default_str();

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace soildem {
@@ -18,6 +19,10 @@ std::pair<std::string, std::vector<double>> calibration_grid(CohesionId c) {
     const char* strength = info(c).strength;  // the law's strength field and that field's grid
     if (!*strength) return {"", {}};
     return {strength, find_interaction_field(strength)->grid};
+}
+
+const char* strength_follower(const std::string& strength) {
+    return strength == "bond_tensile_strength" ? "bond_shear_strength" : nullptr;
 }
 
 namespace {
@@ -31,16 +36,24 @@ std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const
     for (const ModelChoice& m : models) {
         const auto [name, grid] = calibration_grid(m.cohesion);
         CalibrationCurve c;
-        c.id = paper_id(m);
+        c.id = combination_id(m);
         c.combination = to_string(m);
         c.parameter = name;
         c.values = grid;
+        c.table1 = paper_id(m).empty() && !c.id.empty();
         for (const double value : grid) {
             ReposeConfig r = base;
             r.model = m;
             r.model.rolling = base.model.rolling;
             r.seed = seed;
-            field(r.particle_particle, name) = value;
+            r = resolve_law_values(r);  // the scenario's values for this law, then the grid's value of its strength
+            InteractionSpec& pp = r.particle_particle;
+            if (const char* follower = strength_follower(name)) {  // keeps the scenario's ratio to the strength
+                c.follower = follower;
+                c.follower_ratio = field(pp, follower) / field(pp, name);
+                field(pp, follower) = c.follower_ratio * value;
+            }
+            field(pp, name) = value;
             runs.push_back(r);
         }
         curves.push_back(c);
@@ -120,9 +133,34 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
        << " combinations; wall time " << static_cast<long>(wall) << " s. For each combination the cohesion parameter "
        << "was run on a grid; the table gives the value whose angle (monotone envelope, interpolated, GSL Brent) equals "
        << "the cell's measured mean, or – when no value in the grid's physical range reaches it. A grid point marked (column) "
-       << "sagged or stood as a column instead of forming a heap: it is left out of the curve.\n\n"
-       << "## The curves (height-method angle, deg)\n\n| id | parameter | values → angles |\n|---|---|---|\n";
-    for (const auto& c : curves) {
+       << "sagged or stood as a column instead of forming a heap: it is left out of the curve.";
+    bool any_table1 = false;
+    for (const auto& c : curves) any_table1 |= c.table1;
+    if (any_table1)
+        md << " The rows after \"Table 1, not in Table 2\" are the combinations the seed's Table 1 allows beyond its Table 2 "
+              "(the paper has no values for them); each varies its law's strength field.";
+    std::map<std::string, std::string> followed;  // "follower = r x parameter" -> the ids it applies to
+    for (const auto& c : curves)
+        if (!c.follower.empty()) {
+            std::snprintf(buf, sizeof buf, "%g", c.follower_ratio);
+            std::string& ids = followed[c.follower + " = " + buf + " × " + c.parameter];
+            ids += (ids.empty() ? "" : ", ") + c.id;
+        }
+    for (const auto& [rule, ids] : followed)
+        md << " " << ids << ": " << rule << " at every grid point (the scenario's ratio; varied alone, the strength would "
+           << "not matter once the bonds broke at the scenario's other strength).";
+    md << "\n\n## The curves (height-method angle, deg)\n\n| id | parameter | values → angles |\n|---|---|---|\n";
+    // the nine after the 17, under a row of their own
+    auto label_row = [&](std::size_t k, int columns) {
+        if (curves[k].table1 && (k == 0 || !curves[k - 1].table1)) {
+            md << "| *Table 1, not in Table 2* |";
+            for (int i = 1; i < columns; ++i) md << " |";
+            md << "\n";
+        }
+    };
+    for (std::size_t n = 0; n < curves.size(); ++n) {
+        const auto& c = curves[n];
+        label_row(n, 3);
         md << "| " << c.id << " | " << c.parameter << " | ";
         for (std::size_t k = 0; k < c.values.size(); ++k) {
             const std::string& st = c.states[k < c.states.size() ? k : 0];
@@ -138,7 +176,9 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
     for (std::size_t k = 0; k <= cells.size(); ++k) md << "---|";
     md << "\n";
     csv << "id,combination,parameter,soil,moisture_band,reachable,value\n";
-    for (const auto& c : curves) {
+    for (std::size_t n = 0; n < curves.size(); ++n) {
+        const auto& c = curves[n];
+        label_row(n, static_cast<int>(cells.size()) + 2);
         md << "| " << c.id << " |";
         int reached = 0;
         for (const auto& cell : cells) {

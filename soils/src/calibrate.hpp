@@ -22,7 +22,15 @@ struct CalibrationCurve {
                                              ///< made by hand). "" (a journal line older than heap_state) is not
                                              ///< known to be a heap and is left out, as the report does
     bool is_heap(std::size_t k) const { return k >= states.size() || states[k] == "heap"; }
+    bool table1 = false;       ///< one of the nine combinations of Table 1 not in Table 2
+    std::string follower{};    ///< a field varied with the parameter (strength_follower), "" if none
+    double follower_ratio = 0; ///< follower = this x the parameter (the scenario's ratio)
 };
+
+/// The field that follows a strength field in the calibration, keeping the scenario's ratio to it, or nullptr:
+/// the bond's shear strength tau_c follows its tensile strength sigma_c (a bond varied in sigma_c alone would
+/// still break at the scenario's tau_c, so its curve would show the shear strength, not the bond's strength).
+const char* strength_follower(const std::string& strength);
 
 struct CalibrationEntry {
     bool reachable = false;

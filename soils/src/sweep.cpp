@@ -4,9 +4,11 @@
 #include "repose/repose.hpp"
 #include "run_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace soildem {
@@ -28,12 +30,38 @@ Shard parse_shard(const std::string& text) {
     return s;
 }
 
+std::vector<ModelChoice> parse_combination_list(const std::string& text) {
+    std::vector<ModelChoice> models;
+    auto add = [&](const ModelChoice& m) {
+        if (std::find(models.begin(), models.end(), m) == models.end()) models.push_back(m);
+    };
+    auto add_table = [&](const std::vector<PaperCombination>& rows) {
+        for (const auto& row : rows) add(row.choice);
+    };
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        while (!item.empty() && item.front() == ' ') item.erase(item.begin());
+        while (!item.empty() && item.back() == ' ') item.pop_back();
+        if (item.empty()) continue;
+        if (item == "all") add_table(paper_combinations());
+        else if (item == "table1") add_table(table1_combinations());
+        else if (item == "all+table1") {
+            add_table(paper_combinations());
+            add_table(table1_combinations());
+        } else add(parse_combination(item, true));
+    }
+    if (models.empty())
+        throw InvalidParameter("--combos '" + text + "' names no combination (give all, table1, all+table1 or a comma-separated list)");
+    return models;
+}
+
 std::vector<SweepRun> plan_sweep(const std::vector<ModelChoice>& models, int seeds, Shard shard) {
     require(seeds >= 1 && seeds <= 1000, "seeds", seeds, "[1, 1000]");
     std::vector<SweepRun> all;
     for (const ModelChoice& m : models)
         for (int k = 1; k <= seeds; ++k) {
-            std::string id = paper_id(m);
+            std::string id = combination_id(m);  // the 17's ids as before (paper_id), the nine's in the same scheme
             std::string stem = (id.empty() ? "" : id + "_") + to_string(m) + "_seed" + std::to_string(k);
             for (char& c : stem)
                 if (c == '+') c = '_';
@@ -51,6 +79,7 @@ ReposeConfig config_for(const ReposeConfig& base, const SweepRun& run) {
     ReposeConfig c = base;
     c.model = run.model;
     if (info(run.model.rolling).is_none) c.model.rolling = base.model.rolling;  // the scenario's rolling law
+    c = resolve_law_values(c);  // the scenario's values for this run's cohesion law (none for the 17's laws)
     c.seed = run.seed;
     c.numerics.threads = 1;
     c.numerics.progress = false;
@@ -61,7 +90,7 @@ nlohmann::json summary_of(const ReposeConfig& c, const ReposeResult& r, const Sw
     nlohmann::json j;
     j["stem"] = run.stem;
     j["combination"] = to_string(c.model);
-    j["id"] = paper_id(c.model);
+    j["id"] = combination_id(c.model);
     j["seed"] = c.seed;
     j["results"] = result_json(r);
     j["parameters"] = to_json(c);

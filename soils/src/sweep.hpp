@@ -25,7 +25,14 @@ struct Shard {
 };
 Shard parse_shard(const std::string& text);  ///< "I/N", 0 <= I < N
 
-/// All runs of the sweep, in a fixed order (combination, then seed), then this shard's part.
+/// The combinations of `--combos`: "all" (the 17 of Table 2), "table1" (the nine of Table 1 not in Table 2,
+/// table1_combinations()), "all+table1" (both, the 17 first), or a comma-separated list whose items are any of
+/// these or a combination's name or id; each combination once, in the order first named. Throws on an
+/// empty list or an unknown item.
+std::vector<ModelChoice> parse_combination_list(const std::string& text);
+
+/// All runs of the sweep, in a fixed order (combination, then seed), then this shard's part. The run's stem is
+/// ID_NAME_seedK (ID from combination_id, the same scheme for the 17 and the nine).
 std::vector<SweepRun> plan_sweep(const std::vector<ModelChoice>& models, int seeds, Shard shard = {});
 
 struct SweepProgress {
