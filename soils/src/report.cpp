@@ -1,6 +1,7 @@
 #include "report.hpp"
 
 #include "contact_laws/registry.hpp"
+#include "repose/config.hpp"
 #include "repose/output.hpp"
 
 #include <algorithm>
@@ -66,18 +67,29 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
     std::map<std::string, std::vector<const nlohmann::json*>> by;
     for (const auto& r : runs) by[r.value("combination", std::string("?"))].push_back(&r);
     std::vector<CombinationAngles> out;
-    for (const auto& row : paper_combinations()) {
+    std::vector<std::pair<const PaperCombination*, bool>> rows;  // the 17, then the nine
+    for (const auto& row : paper_combinations()) rows.emplace_back(&row, false);
+    for (const auto& row : table1_combinations()) rows.emplace_back(&row, true);
+    for (const auto& [row, table1] : rows) {
         for (const auto& [name, list] : by) {
-            if (name.rfind(row.name, 0) != 0) continue;  // "HSD-linear-JKR" or "HSD-linear-JKR+rolling-C"
+            // "HSD-linear-JKR" or "HSD-linear-JKR+rolling-C"
+            if (name != row->name && name.rfind(row->name + "+", 0) != 0) continue;
             CombinationAngles c;
-            c.id = row.id;
+            c.id = row->id;
             c.combination = name;
-            std::vector<double> h, f, apex, phi, q6, n;
+            c.table1 = table1;
+            std::vector<double> h, f, apex, phi, q6, n, formed, intact;
             unsigned long first_seed = ~0ul;
             for (const nlohmann::json* r : list) {
                 if (r->value("seed", 0ul) < first_seed) {
                     first_seed = r->value("seed", 0ul);
                     c.first_stem = r->value("stem", std::string());
+                    c.law_parameters.clear();
+                    if (r->contains("parameters")) try {  // the fields the cohesion law read in this run
+                            const ReposeConfig cfg = config_from_json((*r)["parameters"]);
+                            c.law_parameters = parameter_summary(info(row->choice.cohesion), cfg.particle_particle);
+                        } catch (const std::exception&) {
+                        }
                 }
                 const auto& res = (*r)["results"];
                 h.push_back(res["angle_height_deg"].get<double>());
@@ -97,6 +109,10 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
                     c.fill_peak_overlap = std::max(c.fill_peak_overlap, res["fill_peak_overlap_fraction"].get<double>());
                 }
                 if (res.contains("particles_inserted")) n.push_back(res["particles_inserted"].get<double>());
+                if (res.contains("bonds_formed")) {
+                    formed.push_back(res["bonds_formed"].get<double>());
+                    intact.push_back(res["bonds_intact"].get<double>());
+                }
                 c.wall_time_s += res["wall_time_s"].get<double>();
             }
             c.height = seed_statistics(h);
@@ -105,6 +121,8 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
             c.fill_solid_fraction = seed_statistics(phi);
             c.fill_order_q6 = seed_statistics(q6);
             c.fill_particles = seed_statistics(n);
+            c.bonds_formed = seed_statistics(formed);
+            c.bonds_intact = seed_statistics(intact);
             out.push_back(c);
         }
     }
@@ -162,7 +180,8 @@ void plot(const fs::path& stem, const std::string& script) {
 }
 /// A grid of side views (x-z projection) of one run per combination, drawn from the runs' HDF5 files.
 /// Returns false when the files are not there (a report made from committed summaries only).
-bool heap_grid(const fs::path& fig, const std::vector<CombinationAngles>& ours, const std::string& runs_dir) {
+bool heap_grid(const fs::path& fig, const std::vector<CombinationAngles>& ours, const std::string& runs_dir,
+               const std::string& name = "heaps", const std::string& what = "") {
     if (runs_dir.empty()) return false;
     std::vector<std::pair<const CombinationAngles*, ParticleSnapshot>> shown;
     for (const auto& c : ours) {
@@ -173,11 +192,13 @@ bool heap_grid(const fs::path& fig, const std::vector<CombinationAngles>& ours, 
     if (shown.empty()) return false;
     const int cols = 6, rows = static_cast<int>((shown.size() + cols - 1) / cols);
     std::ostringstream gp;
-    gp << "set terminal pngcairo size 1500," << 220 * rows + 40 << " font 'sans,8'\nset output '" << (fig / "heaps.png.tmp").string()
-       << "'\nset multiplot layout " << rows << "," << cols << " title 'heaps after the lift: lowest seed per combination (x-z side view, mm)'\n"
+    gp << "set terminal pngcairo size 1500," << 220 * rows + 40 << " font 'sans,8'\nset output '" << (fig / (name + ".png.tmp")).string()
+       << "'\nset multiplot layout " << rows << "," << cols << " title 'heaps after the lift: lowest seed per combination" << what
+       << " (x-z side view, mm)'\n"
        << "set size ratio -1\nset xrange [-70:70]\nset yrange [-2:70]\nunset key\nset xtics 35 font ',7'\nset ytics 20 font ',7'\n"
        << "set object 1 rect from -65,-1 to 65,0 fc rgb '#777777' fs solid noborder\n";
-    std::ofstream d(fig / "heaps.dat.tmp");
+    const fs::path dat = fig / (name + ".dat.tmp");
+    std::ofstream d(dat);
     for (std::size_t k = 0; k < shown.size(); ++k) {
         const auto& [c, snap] = shown[k];
         for (std::size_t i = 0; i < snap.position.size(); ++i)
@@ -186,26 +207,103 @@ bool heap_grid(const fs::path& fig, const std::vector<CombinationAngles>& ours, 
         gp << "set title \"" << c->id << " " << c->combination.substr(0, c->combination.find('+')) << "\\nmean over seeds "
            << fixed(c->height.mean) << " deg" << (c->all_heaps() ? "" : ", COLUMN in " + std::to_string(c->collapsed_not) + "/" + std::to_string(c->height.n))
            << "\" noenhanced\n"
-           << "plot '" << (fig / "heaps.dat.tmp").string() << "' index " << k
+           << "plot '" << dat.string() << "' index " << k
            << " using 1:2:3 with circles fc rgb '#a0522d' fs transparent solid 0.55 noborder\n";
     }
     d.close();
     gp << "unset multiplot\n";
-    plot(fig / "heaps", gp.str());
-    return fs::exists(fig / "heaps.png");
+    plot(fig / name, gp.str());
+    return fs::exists(fig / (name + ".png"));
+}
+
+/// The section of the nine combinations of Table 1 not in Table 2 (the paper has no values for them): their
+/// angles and heap states as Our Table 5 shows the 17's, their accuracy in every measured cell by the same
+/// criterion (judge), the parameters of their cohesion laws; writes table1_rows.csv and table1_accuracy.csv
+/// (accuracy.csv's columns) into `dir` and their heap grid (figures/heaps_table1.png).
+std::string table1_section(const fs::path& dir, const std::vector<CombinationAngles>& nine, const std::vector<MeasuredCell>& cells,
+                           const std::string& runs_dir) {
+    if (nine.empty()) return "";
+    auto stat = [](const SeedStatistics& s) {
+        if (s.n == 0) return std::string("–");
+        return fixed(s.mean) + (s.n > 1 ? " ± " + fixed(s.stddev) : std::string());
+    };
+    auto quoted = [](const std::string& t) { return "\"" + t + "\""; };
+    std::ostringstream md, rows, acc;
+    md << "## Table 1, not in Table 2: " << nine.size() << " further combinations\n\n"
+       << "The seed's Table 1 allows these combinations beyond the 17 of its Table 2 (JKR on HLS, EEPA, the hysteretic spring "
+          "with adhesion, the parallel bond; ids in Table 2's scheme, `soildem laws`). The paper simulated none of them: they "
+          "have no paper angle and take no part in Our Table 5, Our Table 6 or the paper's matches above. They ran in the same "
+          "sweep (scenario, seeds, protocol) as the 17, with their laws' parameters from the scenario (last table; the reasons "
+          "in soils/README.md), and are judged by the same criterion.\n\n"
+       << "| id | combination | φ height (mean ± sd) | φ flank (mean ± sd) | φ apex (mean ± sd) | seeds | heaps / sagged / standing | "
+          "cells fitted, paper / strict |\n|---|---|---|---|---|---|---|---|\n";
+    rows << "id,combination,seeds,angle_height_mean_deg,angle_height_sd_deg,angle_fit_mean_deg,angle_fit_sd_deg,heaps,"
+            "sagged_columns,standing_columns,angle_apex_mean_deg,cells_fit_paper,cells_fit_strict,bonds_formed_mean,"
+            "bonds_intact_mean,law_parameters\n";
+    acc << "id,combination,soil,moisture_band,accuracy,inside_range,z_seeds,fits_paper,fits_strict\n";
+    std::ostringstream table;
+    table << "| id |";
+    for (const auto& cell : cells) table << " " << cell.soil << " " << cell.moisture_band << " |";
+    table << "\n|---|";
+    for (std::size_t k = 0; k < cells.size(); ++k) table << "---|";
+    table << "\n";
+    for (const auto& c : nine) {
+        int paper_fits = 0, strict_fits = 0;
+        table << "| " << c.id << " |";
+        for (const auto& cell : cells) {
+            const Match m = judge(c, cell);
+            paper_fits += m.fits_paper;
+            strict_fits += m.fits_strict;
+            table << " " << fixed(m.accuracy, 2) << (m.fits_strict ? "**" : (m.fits_paper ? "*" : "")) << (c.all_heaps() ? "" : " ▮") << " |";
+            acc << c.id << "," << c.combination << "," << cell.soil << "," << cell.moisture_band << "," << m.accuracy << ","
+                << m.inside_range << "," << m.z_seeds << "," << m.fits_paper << "," << m.fits_strict << "\n";
+        }
+        table << "\n";
+        md << "| " << c.id << " | " << c.combination << (c.all_heaps() ? "" : " ▮") << " | " << stat(c.height) << " | "
+           << stat(c.fit) << " | " << stat(c.apex) << " | " << c.height.n << " | " << c.height.n - c.collapsed_not << " / "
+           << c.sagged << " / " << c.standing << " | " << paper_fits << " / " << strict_fits << " of " << cells.size() << " |\n";
+        rows << c.id << "," << c.combination << "," << c.height.n << "," << c.height.mean << "," << c.height.stddev << ","
+             << c.fit.mean << "," << c.fit.stddev << "," << c.height.n - c.collapsed_not << "," << c.sagged << "," << c.standing
+             << "," << c.apex.mean << "," << paper_fits << "," << strict_fits << ","
+             << (c.bonds_formed.n ? c.bonds_formed.mean : NAN) << "," << (c.bonds_formed.n ? c.bonds_intact.mean : NAN) << ","
+             << quoted(c.law_parameters) << "\n";
+    }
+    md << "\n▮: at least one seed's fill sagged or stood as a column (heap_state); such a combination fits no cell.\n\n"
+       << "### Accuracy A in every measured cell\n\n" << table.str()
+       << "\n`*` fits under the paper criterion (A ≥ 0.85), `**` also inside the measured range; ▮ a column, which fits no cell "
+          "whatever its A. Machine-readable: table1_rows.csv, table1_accuracy.csv (the columns of accuracy.csv).\n\n"
+       << "### The new laws' parameters in these runs\n\n| id | cohesion law | its fields (lowest seed's run) | parallel bonds formed → "
+          "intact (mean over seeds) |\n|---|---|---|---|\n";
+    for (const auto& c : nine) {
+        const std::string law = c.combination.substr(0, c.combination.find('+'));
+        md << "| " << c.id << " | " << law.substr(law.find('-', law.find('-') + 1) + 1) << " | "
+           << (c.law_parameters.empty() ? "(not stored)" : c.law_parameters) << " | "
+           << (c.bonds_formed.n ? fixed(c.bonds_formed.mean, 0) + " → " + fixed(c.bonds_intact.mean, 0) : "–") << " |\n";
+    }
+    const fs::path fig = dir / "figures";
+    md << "\n### Their heaps (lowest seed of each, seen from the side)\n\n"
+       << (heap_grid(fig, nine, runs_dir, "heaps_table1", ", Table 1 not in Table 2") || fs::exists(fig / "heaps_table1.png")
+               ? "![heaps, Table 1 not in Table 2](figures/heaps_table1.png)\n"
+               : "(not drawn: the runs' HDF5 files are not present; run the sweep)\n");
+    write_file_atomically((dir / "table1_rows.csv").string(), rows.str());
+    write_file_atomically((dir / "table1_accuracy.csv").string(), acc.str());
+    return md.str();
 }
 }  // namespace
 
-void write_report(const std::string& dir, const std::vector<CombinationAngles>& ours,
+void write_report(const std::string& dir, const std::vector<CombinationAngles>& all,
                   const std::vector<MeasuredCell>& cells, const std::vector<PaperAngle>& paper,
                   const ReportInputs& info) {
+    std::vector<CombinationAngles> ours, nine;  // the 17 (every table and figure of the paper's), the nine
+    for (const auto& c : all) (c.table1 ? nine : ours).push_back(c);
     fs::create_directories(fs::path(dir) / "figures");
     const fs::path fig_dir = fs::path(dir) / "figures";
     std::map<std::string, PaperAngle> paper_by_id;
     for (const auto& p : paper) paper_by_id[p.id] = p;
 
     std::ostringstream md, t5, acc, t6;
-    md << "# soildem study: the 17 combinations against the measured soils\n\n"
+    md << "# soildem study: the 17 combinations" << (nine.empty() ? "" : " (and " + std::to_string(nine.size()) + " of Table 1 not in Table 2)")
+       << " against the measured soils\n\n"
        << "Scenario: `" << info.scenario << "`. Produced by `" << info.command << "` (soildem 0.1.0); sweep wall time "
        << fixed(info.sweep_wall_time_s, 0) << " s" << (info.provenance.empty() ? "" : " (" + info.provenance + ")") << ".\n\n"
        << "Accuracy of a combination in a measured cell: **A = 1 − |φ_sim − φ_meas| / φ_meas**, with φ_sim the mean over seeds "
@@ -374,6 +472,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
            // a checkout keeps the picture but not the HDF5 files (.gitignore); the runs it shows are these
            : fs::exists(fig_dir / "heaps.png") ? "![heaps](figures/heaps.png)\n"
                                                : "(not drawn: the runs' HDF5 files are not present; run the sweep)\n");
+    if (!nine.empty()) md << "\n" << table1_section(fs::path(dir), nine, cells, info.runs_dir);
 
     write_file_atomically((fs::path(dir) / "REPORT.md").string(), md.str());
     write_file_atomically((fs::path(dir) / "table5.csv").string(), t5.str());

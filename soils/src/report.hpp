@@ -47,11 +47,15 @@ struct CombinationAngles {
     double fill_peak_overlap = 0;  ///< largest impact overlap / radius over the seeds' fills
     double wall_time_s = 0;      ///< summed over seeds
     std::string first_stem;      ///< the run file stem of the lowest seed (its picture goes into the heap grid)
+    bool table1 = false;         ///< one of the nine combinations of Table 1 not in Table 2 (no paper values)
+    std::string law_parameters;  ///< the cohesion law's fields in the lowest seed's run ("work_of_adhesion = 9.5
+                                 ///< J/m^2, ..."; parameter_summary), "" when the runs do not store parameters
+    SeedStatistics bonds_formed, bonds_intact;  ///< parallel bonds at the lift's start and at the end (bond runs)
 };
 /// match() for a combination: a combination any of whose seeds stood as a column fits no cell.
 Match judge(const CombinationAngles&, const MeasuredCell&);
 
-/// Groups run summaries by combination (in Table 2 order).
+/// Groups run summaries by combination: the 17 in Table 2 order, then the nine of table1_combinations() (table1).
 std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs);
 
 struct ReportInputs {
@@ -64,7 +68,10 @@ struct ReportInputs {
     std::vector<PaperRecommendation> paper_table6;
 };
 
-/// Writes REPORT.md, table5.csv, accuracy.csv, table6.csv and figures/{angles,accuracy,heaps}.png into `dir`.
+/// Writes REPORT.md, table5.csv, accuracy.csv, table6.csv and figures/{angles,accuracy,heaps}.png into `dir`,
+/// all from the 17; the rows of `ours` marked table1 (the nine) get a section of their own ("Table 1, not in
+/// Table 2": angles, heap states, accuracy in every cell by the same criterion, the laws' parameters) and the
+/// files table1_rows.csv, table1_accuracy.csv (accuracy.csv's columns) and figures/heaps_table1.png.
 void write_report(const std::string& dir, const std::vector<CombinationAngles>& ours,
                   const std::vector<MeasuredCell>& cells, const std::vector<PaperAngle>& paper,
                   const ReportInputs& info);
