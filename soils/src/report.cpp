@@ -262,11 +262,12 @@ std::string table1_section(const fs::path& dir, const std::vector<CombinationAng
         md << "| " << c.id << " | " << c.combination << (c.all_heaps() ? "" : " ▮") << " | " << stat(c.height) << " | "
            << stat(c.fit) << " | " << stat(c.apex) << " | " << c.height.n << " | " << c.height.n - c.collapsed_not << " / "
            << c.sagged << " / " << c.standing << " | " << paper_fits << " / " << strict_fits << " of " << cells.size() << " |\n";
-        rows << c.id << "," << c.combination << "," << c.height.n << "," << c.height.mean << "," << c.height.stddev << ","
-             << c.fit.mean << "," << c.fit.stddev << "," << c.height.n - c.collapsed_not << "," << c.sagged << "," << c.standing
-             << "," << c.apex.mean << "," << paper_fits << "," << strict_fits << ","
-             << (c.bonds_formed.n ? c.bonds_formed.mean : NAN) << "," << (c.bonds_formed.n ? c.bonds_intact.mean : NAN) << ","
-             << quoted(c.law_parameters) << "\n";
+        auto mean = [](const SeedStatistics& s) { return s.n ? s.mean : NAN; };  // nan: no run has the value
+        auto sd = [](const SeedStatistics& s) { return s.n ? s.stddev : NAN; };
+        rows << c.id << "," << c.combination << "," << c.height.n << "," << mean(c.height) << "," << sd(c.height) << ","
+             << mean(c.fit) << "," << sd(c.fit) << "," << c.height.n - c.collapsed_not << "," << c.sagged << "," << c.standing
+             << "," << mean(c.apex) << "," << paper_fits << "," << strict_fits << "," << mean(c.bonds_formed) << ","
+             << mean(c.bonds_intact) << "," << quoted(c.law_parameters) << "\n";
     }
     md << "\n▮: at least one seed's fill sagged or stood as a column (heap_state); such a combination fits no cell.\n\n"
        << "### Accuracy A in every measured cell\n\n" << table.str()

@@ -21,3 +21,9 @@ target_link_libraries(test_compare PRIVATE soildem_soils Boost::unit_test_framew
 target_compile_definitions(test_compare PRIVATE BOOST_TEST_DYN_LINK)
 add_test(NAME soils_compare COMMAND test_compare --log_level=message --color_output=no)
 set_tests_properties(soils_compare PROPERTIES LABELS soils TIMEOUT 60)
+
+add_executable(test_table1_rows test_table1_rows.cpp)
+target_link_libraries(test_table1_rows PRIVATE soildem_soils Boost::unit_test_framework)
+target_compile_definitions(test_table1_rows PRIVATE BOOST_TEST_DYN_LINK SOILDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME soils_table1_rows COMMAND test_table1_rows --log_level=message --color_output=no)
+set_tests_properties(soils_table1_rows PROPERTIES LABELS soils TIMEOUT 60)
