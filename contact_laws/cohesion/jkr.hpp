@@ -12,11 +12,15 @@
 //   retreat:  the neck survives into negative overlap down to s_f = -(3/4)(pi^2 w^2 R* / E*^2)^(1/3)
 //             (F = -(5/9) F_c there), then breaks.
 // Pairing (LawInfo::replaces_normal: this law returns the whole normal force, through `force<Normal>`):
-//   F = F_normal(s) + [F_JKR(a) - K_hz max(s, 0)^(3/2)], the normal law's force plus JKR's excess over Hertz.
-//   On HSD (Table 2) the Hertz parts cancel: F = F_JKR plus HSD's damping, the sum clipped where HSD clips
-//   its own force (F_HSD >= 0: no damping inside the neck). On HLS (Table 1 allows JKR with "models 2 or 3")
-//   the hysteretic spring carries the repulsion and its loop the dissipation, and the neck adds the same
-//   adhesive excess: F = F_HLS(s) + F_JKR(a) - K_hz s+^(3/2), with K_hz = (4/3) E* sqrt(R*) from the
+//   On HSD (Table 2): F = F_JKR(a) + c(a) s_dot, c(a) = alpha_u sqrt(m* K_hz) sqrt(a)/R*^(1/4): HSD's dashpot
+//   with its s^(1/4) read through the contact radius (sqrt(a/sqrt(R*)) = s^(1/4) for a Hertz contact), acting
+//   wherever the neck exists (also at s < 0) and never clipped (a JKR contact may pull); alpha_u(eps) is the
+//   dashpot's coefficient for which an unclipped Hertz collision returns eps, so as w -> 0 the law becomes
+//   HSD without its clip and returns eps. (Before: HSD's clipped force plus JKR's excess, so the neck had no
+//   damping and the dashpot's pull was capped at HSD's clip.)
+//   On HLS (Table 1 allows JKR with "models 2 or 3")
+//   the hysteretic spring carries the repulsion and its loop the dissipation, and the neck adds JKR's
+//   adhesive excess over Hertz: F = F_HLS(s) + F_JKR(a) - K_hz s+^(3/2), with K_hz = (4/3) E* sqrt(R*) from the
 //   material. Snap-in, the neck, its break at s_f and the pull-off under load control F_c = 1.5 pi w R* stay
 //   JKR's (all at s <= 0, where the spring carries no force); the loop adds Walton-Braun's area, and the
 //   sticking speed follows from both (verification/tests/test_jkr.cpp, against an independent integration).
@@ -28,6 +32,7 @@
 #include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
+#include "../normal/hertz_spring_dashpot.hpp"
 
 #include <cmath>
 
@@ -35,7 +40,8 @@ namespace soildem {
 
 struct JohnsonKendallRoberts {
     static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "JKR", .description = "Johnson-Kendall-Roberts",
-        .source = "Johnson, Kendall & Roberts 1971", .parameters = "work_of_adhesion", .strength = "work_of_adhesion",
+        .source = "Johnson, Kendall & Roberts 1971", .parameters = "work_of_adhesion restitution",
+        .strength = "work_of_adhesion",
         .table1 = "3.3", .table2 = true, .needs = kHystereticFamily | kHertzianFamily,
         .table2_needs = kHertzianFamily, .replaces_normal = true,
         .why = "its neck is a Hertzian contact's, laid on a Hertzian or hysteretic spring"};
@@ -49,6 +55,7 @@ struct JohnsonKendallRoberts {
         double separation = 0;    ///< s_f < 0 [m]
         double x_touch = 0;       ///< sqrt(a) where the surfaces touch (s = 0): (c R*)^(1/3)
         double x_branch = 0;      ///< sqrt(a) at the branch point f'(x) = 0: (c R*/4)^(1/3)
+        double damping = 0;       ///< alpha_u sqrt(m* K_hz) / R*^(1/4) [N s / m^1.5] (on HSD: c(a) = this sqrt(a))
     };
     struct History {
         bool neck = false;
@@ -67,6 +74,8 @@ struct JohnsonKendallRoberts {
         p.separation = -0.75 * std::cbrt(M_PI * M_PI * w * w * r / (e * e));
         p.x_touch = std::cbrt(p.c * r);
         p.x_branch = std::cbrt(p.c * r / 4);
+        p.damping = HertzSpringDashpot::damping_coefficient(spec.restitution, false) * std::sqrt(g.mass_eff * p.k_hertz) /
+                    std::sqrt(std::sqrt(r));
         return p;
     }
     static double range(const Params& p) { return -p.separation; }
@@ -108,24 +117,40 @@ struct JohnsonKendallRoberts {
     template <class Normal>
     static NormalAdhesiveForce force(const Params& p, History& h, const Kinematics& k, const typename Normal::Params& pn,
                                      typename Normal::History& hn) {
-        const NormalForce fn = Normal::force(pn, hn, k);
-        const CohesionForce fa = excess(p, h, k);
-        return {fn.force + fa.force, fn.stiffness, fa.pull_off, fn.contact || fa.contact};
+        if constexpr (is_hertzian(Normal::info)) {
+            const double x = neck(p, h, k.s);  // sqrt(a), or -1 without a contact
+            if (x < 0) return {};
+            const double x3 = x * x * x;
+            const double f = 4 * p.young_eff * x3 * x3 / (3 * p.radius_eff) - p.adhesion * x3 + p.damping * x * k.s_dot;
+            return {f, 2 * p.young_eff * x * x, p.pull_off, true};  // dF/ds of the Hertz part, 2 E* a
+        } else {
+            const NormalForce fn = Normal::force(pn, hn, k);
+            const CohesionForce fa = excess(p, h, k);
+            return {fn.force + fa.force, fn.stiffness, fa.pull_off, fn.contact || fa.contact};
+        }
+    }
+
+    /// The neck's state at overlap s: snaps in on touching, follows the stable branch, breaks below s_f.
+    /// Returns sqrt(a), or -1 when there is no contact (the history is then reset).
+    static double neck(const Params& p, History& h, double s) {
+        if (!h.neck) {
+            if (s < 0) return -1;
+            h.neck = true;  // snap-in on touching
+            h.x = 0;
+        }
+        const double x = contact_root(p, s, h.x);
+        if (x < 0) {
+            h = {};
+            return -1;
+        }
+        h.x = x;
+        return x;
     }
 
     /// JKR's excess over the Hertz force, F_JKR(a) - K_hz max(s, 0)^(3/2), and the neck (the added JKR's force).
     static CohesionForce excess(const Params& p, History& h, const Kinematics& k) {
-        if (!h.neck) {
-            if (k.s < 0) return {};
-            h.neck = true;  // snap-in on touching
-            h.x = 0;
-        }
-        const double x = contact_root(p, k.s, h.x);
-        if (x < 0) {
-            h = {};
-            return {};
-        }
-        h.x = x;
+        const double x = neck(p, h, k.s);
+        if (x < 0) return {};
         const double x3 = x * x * x;  // a^(3/2)
         const double sp = std::max(k.s, 0.0);
         const double f = 4 * p.young_eff * x3 * x3 / (3 * p.radius_eff) - p.adhesion * x3 - p.k_hertz * sp * std::sqrt(sp);

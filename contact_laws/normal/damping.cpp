@@ -4,6 +4,7 @@
 
 #include <map>
 #include <mutex>
+#include <utility>
 
 namespace soildem {
 
@@ -38,13 +39,14 @@ double LinearSpringDashpot::damping_ratio(double eps, bool clip) {
     return bisect_decreasing(lsd_clipped_restitution, eps, 0.0, 1.0 - 1e-12);
 }
 
-double HertzSpringDashpot::restitution_for(double alpha) {
+double HertzSpringDashpot::restitution_for(double alpha, bool clip) {
     // x'' = -max(0, x^1.5 + alpha x^0.25 x'), x(0) = 0, x'(0) = 1; the collision ends when the force
-    // vanishes on the way out (or the overlap does); the rebound speed is then -x'.
-    auto accel = [alpha](double x, double v) {
+    // vanishes on the way out (or the overlap does); the rebound speed is then -x'. Unclipped: without the
+    // max, ending when the overlap does.
+    auto accel = [alpha, clip](double x, double v) {
         if (x <= 0) return 0.0;
         const double f = x * std::sqrt(x) + alpha * std::sqrt(std::sqrt(x)) * v;
-        return f > 0 ? -f : 0.0;
+        return f > 0 || !clip ? -f : 0.0;
     };
     const double h = 2e-4;
     double x = 0, v = 1;
@@ -55,27 +57,28 @@ double HertzSpringDashpot::restitution_for(double alpha) {
         const double k4x = v + h * k3v, k4v = accel(x + h * k3x, v + h * k3v);
         x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
         v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-        if (v < 0 && (x <= 0 || accel(x, v) == 0.0)) return -v;
+        if (v < 0 && (x <= 0 || (clip && accel(x, v) == 0.0))) return -v;
     }
     return 0;
 }
 
-double HertzSpringDashpot::damping_coefficient(double eps) {
+double HertzSpringDashpot::damping_coefficient(double eps, bool clip) {
     require(eps > 0 && eps <= 1, "restitution", eps, "(0, 1]");
     if (eps == 1) return 0;
     static std::mutex mutex;
-    static std::map<double, double> cache;  // built once per run and per eps
+    static std::map<std::pair<double, bool>, double> cache;  // built once per run and per eps
     std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(eps); it != cache.end()) return it->second;
+    if (auto it = cache.find({eps, clip}); it != cache.end()) return it->second;
     const double l = std::log(eps);
     const double unclipped = std::sqrt(5.0) * -l / std::sqrt(M_PI * M_PI + l * l);
-    double hi = std::max(2 * unclipped, 1.0);
-    while (restitution_for(hi) > eps) {
+    // the clip raises eps at a given alpha, so the clipped alpha lies above the unclipped estimate
+    double lo = clip ? unclipped : 0, hi = std::max(2 * unclipped, 1.0);
+    while (restitution_for(hi, clip) > eps) {
         hi *= 2;
-        require(hi < 1e6, "restitution (HSD)", eps, "(0, 1] reachable by the clipped Hertz dashpot");
+        require(hi < 1e6, "restitution (HSD)", eps, "(0, 1] reachable by the Hertz dashpot");
     }
-    const double alpha = bisect_decreasing([](double a) { return restitution_for(a); }, eps, unclipped, hi, 60);
-    cache.emplace(eps, alpha);
+    const double alpha = bisect_decreasing([clip](double a) { return restitution_for(a, clip); }, eps, lo, hi, 60);
+    cache.emplace(std::pair{eps, clip}, alpha);
     return alpha;
 }
 

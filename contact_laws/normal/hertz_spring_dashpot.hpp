@@ -31,10 +31,11 @@ struct HertzSpringDashpot {
     };
     struct History {};
 
-    /// alpha(eps) such that one clipped collision returns eps (0 for eps = 1).
-    static double damping_coefficient(double eps);
-    /// Restitution of one clipped collision for a given alpha (the dimensionless ODE, RK4).
-    static double restitution_for(double alpha);
+    /// alpha(eps) such that one clipped collision returns eps (0 for eps = 1). `clip = false`: the same for the
+    /// unclipped dashpot (the force may pull; the collision ends when the overlap returns to 0), which JKR uses.
+    static double damping_coefficient(double eps, bool clip = true);
+    /// Restitution of one collision for a given alpha (the dimensionless ODE, RK4), clipped or not.
+    static double restitution_for(double alpha, bool clip = true);
 
     static Params make(const PairMaterial& mat, const PairGeometry& g, const InteractionSpec& spec) {
         Params p;

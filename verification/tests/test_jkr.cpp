@@ -1,5 +1,10 @@
-// Suite: JKR on the hysteretic linear spring (Table 1 allows JKR with normal models 2 or 3; Table 2 runs it on
-// HSD only). The law (contact_laws/cohesion/jkr.hpp): F = F_HLS(s) + F_JKR(a(s)) - K_hz max(s, 0)^(3/2).
+// Suite: JKR at eps < 1, on HSD and on the hysteretic linear spring (Table 1 allows JKR with normal models 2 or
+// 3; Table 2 runs it on HSD only). The law (contact_laws/cohesion/jkr.hpp): on HLS F = F_HLS(s) + F_JKR(a(s)) -
+// K_hz max(s, 0)^(3/2); on HSD F = F_JKR(a) + c(a) s_dot, c(a) = alpha_u sqrt(m* K_hz) sqrt(a)/R*^(1/4).
+// On HSD at eps = 0.5 (w = 0.05 J/m^2): collisions against an independent integration of m* s'' = -F(s, s')
+// (RK4 at 1e-4 of the contact time; its own a(s) by bisection; its own alpha_u from the dimensionless unclipped
+// Hertz collision x'' = -(x^1.5 + alpha x^0.25 x'), bisected to return 0.5): the sticking speed, the rebound
+// speeds above it (1 %), and a near-zero w returning eps = 0.5 (the dashpot is HSD's, unclipped; 0.5 %).
 // Scenario: two soil grains (R = 2.5 mm, E = 1.4 MPa, nu = 0.35), K1 = E d/2, eps = 0.5 (K2 = 4 K1), w = 0.5 J/m^2.
 // References, computed here independently of the law (its own a(s) by bisection on s = a^2/R* - sqrt(2 pi w a/E*),
 // its own Walton-Braun spring, Simpson quadrature):
@@ -78,6 +83,63 @@ double rebound_speed(double v) {
     const double m = kGeom.mass_eff, s = max_overlap(v);
     const double left = 0.5 * m * v * v - 0.5 * kK1 * s * s * (1 - kK1 / kK2) - cf::jkr_energy_loss(kWork, kR, kE);
     return left > 0 ? std::sqrt(2 * left / m) : 0;
+}
+
+// ---- the independent reference for JKR on HSD ------------------------------------------------------------
+constexpr double kWorkHsd = 0.05;
+/// alpha of the unclipped dimensionless Hertz dashpot returning eps (RK4 of x'' = -(x^1.5 + alpha x^0.25 x')).
+double unclipped_restitution(double alpha) {
+    double x = 0, v = 1;
+    const double h = 1e-4;
+    const auto acc = [alpha](double x, double v) { return x <= 0 ? 0.0 : -(std::pow(x, 1.5) + alpha * std::pow(x, 0.25) * v); };
+    for (int i = 0; i < 10000000; ++i) {
+        const double a1 = acc(x, v), a2 = acc(x + 0.5 * h * v, v + 0.5 * h * a1);
+        const double a3 = acc(x + 0.5 * h * (v + 0.5 * h * a1), v + 0.5 * h * a2);
+        const double a4 = acc(x + h * (v + 0.5 * h * a2), v + h * a3);
+        x += h * (v + h / 6 * (a1 + a2 + a3));
+        v += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+        if (x <= 0 && v < 0) return -v;
+    }
+    return 0;
+}
+double unclipped_alpha(double eps) {
+    double lo = 0, hi = 5;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (unclipped_restitution(mid) > eps ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+/// A JKR-on-HSD collision at v from first touching: the rebound speed at the neck's break, or 0 if it sticks.
+double hsd_rebound(double v, double w, double alpha) {
+    const double m = kGeom.mass_eff, c = alpha * std::sqrt(m * kKhz) / std::pow(kR, 0.25);
+    const double a_b = std::cbrt(M_PI * w * kR * kR / (8 * kE)), s_f = cf::jkr_separation_overlap(w, kR, kE);
+    const auto radius = [&](double s) {
+        double lo = a_b, hi = 1e-2;
+        for (int i = 0; i < 100; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (cf::jkr_overlap(mid, w, kR, kE) < s ? lo : hi) = mid;
+        }
+        return 0.5 * (lo + hi);
+    };
+    const auto acc = [&](double s, double sd) {
+        const double a = radius(s);
+        return -(cf::jkr_force(a, w, kR, kE) + c * std::sqrt(a) * sd) / m;
+    };
+    const double t_c = 2.868266 * std::pow(m * m / (kR * kE * kE * v), 0.2), h = 1e-4 * t_c;
+    double s = 0, sd = v;
+    bool leaving = false;  // once it moves out, turning back in before the break means it sticks
+    for (long i = 0; i < static_cast<long>(200 * t_c / h); ++i) {
+        const double a1 = acc(s, sd), a2 = acc(s + 0.5 * h * sd, sd + 0.5 * h * a1);
+        const double a3 = acc(s + 0.5 * h * (sd + 0.5 * h * a1), sd + 0.5 * h * a2);
+        const double a4 = acc(s + h * (sd + 0.5 * h * a2), sd + h * a3);
+        s += h * (sd + h / 6 * (a1 + a2 + a3));
+        sd += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+        if (s < s_f) return -sd;
+        if (sd < 0) leaving = true;
+        else if (leaving) return 0;
+    }
+    return 0;
 }
 
 Kinematics at(double s) {
@@ -162,5 +224,32 @@ BOOST_AUTO_TEST_CASE(jkr_on_hls_collisions_stick_and_rebound_by_the_energy_balan
         const TwoBodyResult r = run_two_body(collision_setup(c, spec(), kGrain, kGrain, v, 0, 0));
         BOOST_TEST(!r.stuck);
         check_rel(r.restitution * v, rebound_speed(v), 1e-2, "rebound speed at " + std::to_string(x) + " v_stick");
+    }
+}
+
+BOOST_AUTO_TEST_CASE(jkr_on_hsd_at_eps_half_against_an_independent_integration) {
+    const ModelChoice c = choice(law_id<HertzSpringDashpot>, law_id<NoFriction>, law_id<JohnsonKendallRoberts>);
+    const double alpha = unclipped_alpha(0.5);
+    check_rel(HertzSpringDashpot::damping_coefficient(0.5, false), alpha, 1e-4, "alpha_u(0.5) of the unclipped dashpot");
+    InteractionSpec s;
+    s.restitution = 0.5;
+    // a vanishing neck: the law is HSD's dashpot without its clip, returning eps
+    s.work_of_adhesion = 1e-7;
+    check_rel(run_two_body(collision_setup(c, s, kGrain, kGrain, 1.0, 0, 0)).restitution, 0.5, 5e-3, "eps at w -> 0");
+    s.work_of_adhesion = kWorkHsd;
+    double lo = 1e-3, hi = 2;
+    for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (hsd_rebound(mid, kWorkHsd, alpha) > 0 ? hi : lo) = mid;
+    }
+    const double v_stick = 0.5 * (lo + hi);
+    BOOST_TEST_MESSAGE("JKR on HSD, eps 0.5, w " << kWorkHsd << ": sticking speed " << v_stick << " m/s (eps 1: "
+                                                 << cf::jkr_sticking_velocity(kWorkHsd, kR, kE, kGeom.mass_eff) << ")");
+    BOOST_TEST(run_two_body(collision_setup(c, s, kGrain, kGrain, 0.9 * v_stick, 0, 0)).stuck);
+    for (double x : {1.2, 2.0, 4.0}) {
+        const double v = x * v_stick;
+        const TwoBodyResult r = run_two_body(collision_setup(c, s, kGrain, kGrain, v, 0, 0));
+        BOOST_TEST(!r.stuck);
+        check_rel(r.restitution * v, hsd_rebound(v, kWorkHsd, alpha), 1e-2, "HSD rebound speed at " + std::to_string(x) + " v_stick");
     }
 }

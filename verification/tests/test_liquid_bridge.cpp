@@ -257,11 +257,15 @@ BOOST_AUTO_TEST_CASE(added_jkr_on_hsd) {
         check_rel(break_overlap, sf, 0.01, "HSD + added JKR: separation overlap s_f");
     }
     {
-        // HSD-linear-linear with k_a = 0, delta_a = 0 adds nothing of its own: + added JKR = HSD-linear-JKR exactly
+        // HSD-linear-linear with k_a = 0, delta_a = 0 adds nothing of its own: + added JKR = HSD-linear-JKR without
+        // damping (eps = 1), to rounding (the slot evaluates F_JKR, the added JKR K s^1.5 + (F_JKR - K s^1.5)).
+        // With damping they differ by design: the added JKR lays JKR's excess on HSD's clipped dashpot, the
+        // slot has its own unclipped one that also damps the neck (jkr.hpp). The tangential forces differ too: the
+        // slot hands the tangential law JKR's stiffness 2 E* a, the added JKR HSD's 2 E* sqrt(R* s).
         using Added = Combination<HertzSpringDashpot, LinearSpringCoulomb, LinearCohesion, NoRolling>;
         using Jkr = Combination<HertzSpringDashpot, LinearSpringCoulomb, JohnsonKendallRoberts, NoRolling>;
         InteractionSpec a, j;
-        a.restitution = j.restitution = 0.5;  // with damping
+        a.restitution = j.restitution = 1.0;
         a.stiffness_fraction = 0;
         a.adhesive_distance = 0;
         a.added_work_of_adhesion = kWork;
@@ -282,8 +286,7 @@ BOOST_AUTO_TEST_CASE(added_jkr_on_hsd) {
             const auto fa = Added::force(pa, ha, k);
             const auto fj = Jkr::force(pj, hj, k);
             ++compared;
-            if (!(fa.normal == fj.normal && fa.tangential == fj.tangential && fa.touching == fj.touching &&
-                  fa.active == fj.active))
+            if (!(std::abs(fa.normal - fj.normal) <= 1e-12 * fc && fa.touching == fj.touching && fa.active == fj.active))
                 ++differ;
         }
         BOOST_TEST_MESSAGE("HSD-linear-linear + added JKR vs HSD-linear-JKR: " << differ << " of " << compared
