@@ -6,20 +6,39 @@
 //                 (= mu s E*/(4 G*) = mu s / sum_i (1-nu_i)/(2-nu_i) for a Hertz contact)
 // With g(u) = 1 - (1 - u)^(3/2):
 // Virgin loading  F = -mu N g(|delta|/delta_max) delta/|delta|                    while |delta| < delta_max
-// After a reversal at displacement delta* with force F* (Masing: the virgin curve, doubled):
-//                 F = F* - 2 mu N g(|D|/(2 delta_max)) D/|D|,  D = delta - delta*   while |D| < 2 delta_max
-//                 so a cycle +A -> -A -> +A closes on itself and dissipates the loop's area (micro-slip),
-//                 with the full stiffness k_t0 again right after each reversal. A reversal is a step whose
-//                 displacement increment points back against the current branch (d delta . D < 0).
+// A branch        starts at displacement delta* with force F* and a force scale S (a multiple s of mu N):
+//                 F = F* - S g(|D|/delta_S) D/|D|,  D = delta - delta*,  delta_S = s delta_max,  while |D| < delta_S,
+//                 so it starts at the full stiffness k_t0 whatever S and meets the slip limit after S.
+//   Masing        a reversal (a step whose displacement points back against the current branch, d delta . D < 0)
+//                 starts a branch with S = 2 mu N (the virgin curve, doubled): a cycle +A -> -A -> +A closes on
+//                 itself and dissipates the loop's area (micro-slip).
 // Sliding         once the branch reaches its limit (or |F| reaches mu N): F = -mu_d N along the slip;
 //                 the state restarts as a virgin curve at its limit in that direction.
+// Normal load changing (N_old -> N at one step; Mindlin & Deresiewicz 1953, Johnson 1985 sec. 7.2):
+//   growing       the annulus that joins the contact carries no traction, so the stored force stays:
+//                 the state is re-expressed at the new delta_max with the same F (s g(u') = (N_old/N) s g(u), F*
+//                 scaled by N_old/N). If |k_t0 d delta| <= mu (N - N_old) nothing slips and the increment is
+//                 elastic, dT = k_t0(a) d delta: a branch restarts here with S = mu N + F*.d/|d| (the margin to
+//                 the slip limit along the step d; S = mu N from rest: the virgin curve). Hence T = c N with
+//                 delta = c E* s/(4 G*) when N and T grow together (c < mu). Otherwise, if the step goes on in
+//                 the branch's direction, its slipping annulus keeps its traction at mu p and the force also
+//                 gains mu dN (1 - theta), theta = sqrt(1 - u) = k_t/k_t0 (Thornton 1991):
+//                 s g(u') = (N_old/N) s g(u) + (1 - N_old/N)(1 - theta); a contact in full slip stays at mu N.
+//   falling       the stored force follows the load: delta and delta* are scaled by delta_max_new/delta_max_old,
+//                 so F falls in proportion to N (Thornton et al. 2011: without it an elastic oblique impact can end
+//                 with more energy than it began with). When the step also unloads the spring, the force falls by
+//                 the larger of the two drops, not their sum (the step is shortened by the rescaling's share), so
+//                 T = c N also holds on the way back down, and a contact sliding at mu N while the load falls
+//                 stays at mu N until the elastic unloading outruns the load.
 // Damping         -2 sqrt(5/6) zeta(eps) sqrt(m* k_t) v_t while sticking, k_t = (3/2)(mu N/delta_max) sqrt(1-u)
 //                 the current branch's stiffness; total capped at mu N. zeta = -ln eps / sqrt(pi^2 + ln^2 eps).
 // History         the displacement delta, the turning point delta* and the force there as a fraction of mu N,
-//                 all rotated onto the tangent plane each step; the last slip limit; branch and sliding flags.
-//                 The force is a function of delta/delta_max: when the load falls, delta and delta* are scaled by
-//                 delta_max_new/delta_max_old so the stored force falls with the load. Without this rescaling an
-//                 elastic oblique impact can end with more energy than it began with (Thornton et al. 2011).
+//                 all rotated onto the tangent plane each step; the branch's scale; the last slip limit and
+//                 mu N; branch and sliding flags.
+// Checked in verification/tests/test_mindlin.cpp (virgin curve, Masing work, rotation, the fixed-direction force
+// up and down, Chung & Ooi 2011 test 4 against an exact Cattaneo-Mindlin spring-row integration, the method of
+// dimensionality reduction of Popov & Hess 2015). The falling-load rescaling is the remaining approximation:
+// Mindlin & Deresiewicz keep delta and let only the slipping annulus follow the load.
 // mu is mu_s while the contact sticks, mu_d once it slides. Pairs only with HSD (compatibility rule).
 // Parameters: G*, E* [Pa] (mixed), m* [kg], mu_s, mu_d, eps.
 #pragma once
@@ -46,8 +65,10 @@ struct MindlinDeresiewicz {
         Vec3 delta = Vec3::Zero();
         Vec3 turn = Vec3::Zero();           ///< delta* [m]
         Vec3 turn_fraction = Vec3::Zero();  ///< F*/(mu N)
+        double scale = 2;                   ///< the branch's force scale S/(mu N) (2: Masing)
         double limit = 0;                   ///< delta_max at the previous step [m]
-        bool branch = false;                ///< on an unloading/reloading branch (else the virgin curve)
+        double cap = 0;                     ///< mu N at the previous step [N]
+        bool branch = false;                ///< on a branch (else the virgin curve)
         bool sliding = false;
     };
     static Params make(const PairMaterial& mat, const PairGeometry& g, const InteractionSpec& spec) {
@@ -68,6 +89,10 @@ struct MindlinDeresiewicz {
         double u = 0;
     };
     static double g(double u) { return 1 - (1 - u) * std::sqrt(1 - u); }
+    static double g_inverse(double f) {  // u with g(u) = f, f in [0, 1]
+        const double c = std::cbrt(1 - f);
+        return 1 - c * c;
+    }
     static Elastic elastic(const History& h, double limit) {
         Elastic e;
         if (!h.branch) {
@@ -78,11 +103,41 @@ struct MindlinDeresiewicz {
         } else {
             e.travel = h.delta - h.turn;
             const double d = e.travel.norm();
-            e.u = d / (2 * limit);
+            e.u = d / (h.scale * limit);
             e.fraction = h.turn_fraction;
-            if (d > 0) e.fraction -= (2 * g(std::min(e.u, 1.0)) / d) * e.travel;
+            if (d > 0) e.fraction -= (h.scale * g(std::min(e.u, 1.0)) / d) * e.travel;
         }
         return e;
+    }
+    static void start_branch(History& h, double limit, double scale) {
+        h.turn_fraction = elastic(h, limit).fraction;
+        h.turn = h.delta;
+        h.scale = scale;
+        h.branch = true;
+    }
+    /// Re-expresses the state at the slip limit of a grown load (ratio = mu N_old / mu N < 1) with the same
+    /// force; where the step slides on (`slip_zone`), the slipping annulus keeps its traction at mu p and so
+    /// gains mu dN (1 - theta), theta = sqrt(1 - u) (Thornton 1991): s g(u') = ratio s g(u) + (1 - ratio)(1 - theta).
+    static void keep_force(History& h, double old_limit, double limit, double ratio, bool slip_zone) {
+        const Elastic e = elastic(h, old_limit);
+        const double d = e.travel.norm();
+        if (d == 0) return;
+        const double u = std::min(e.u, 1.0), s = h.branch ? h.scale : 1.0;
+        const double target = ratio * g(u) + (slip_zone ? (1 - ratio) * (1 - std::sqrt(1 - u)) / s : 0.0);
+        const double stretch = g_inverse(std::min(target, 1.0)) / u * limit / old_limit;
+        if (!h.branch) {
+            h.delta *= stretch;
+            return;
+        }
+        h.turn_fraction *= ratio;
+        h.turn *= limit / old_limit;
+        h.delta = h.turn + stretch * e.travel;
+    }
+    /// Adds the step's displacement; a reversal starts a Masing branch first.
+    static void advance(History& h, const Vec3& step, double limit) {
+        const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
+        if (travel.dot(step) < 0) start_branch(h, limit, 2);
+        h.delta += step;
     }
 
     static Vec3 force(const Params& p, History& h, const Kinematics& k, const NormalLoad& load) {
@@ -99,19 +154,39 @@ struct MindlinDeresiewicz {
             rotate_onto_plane(h.turn, k.n);
             rotate_onto_plane(h.turn_fraction, k.n);
         }
-        if (h.limit > limit) {  // unloading: the stored force follows the load
-            h.delta *= limit / h.limit;
-            h.turn *= limit / h.limit;
-        }
-        h.limit = limit;
         const Vec3 step = k.v_t * k.dt;
-        const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
-        if (travel.dot(step) < 0) {  // reversal: a new branch starts here (Masing)
-            h.turn_fraction = elastic(h, limit).fraction;
-            h.turn = h.delta;
-            h.branch = true;
+        const double old_limit = h.limit, old_cap = h.cap;
+        h.limit = limit;
+        h.cap = cap;
+        if (cap > old_cap) {  // growing load: the force stays; no slip if |k_t0 d delta| <= mu dN
+            const double size = step.norm();
+            const bool stick = kt0 * size <= cap - old_cap;
+            const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
+            if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, !stick && travel.dot(step) > 0);
+            if (stick && size > 0)
+                start_branch(h, limit, std::max(1 + elastic(h, limit).fraction.dot(step) / size, 1e-9));
+            advance(h, step, limit);
+        } else if (cap < old_cap) {  // falling load: the force follows it, or the step's unloading if larger
+            const double before = elastic(h, old_limit).fraction.norm() * old_cap;
+            h.delta *= limit / old_limit;
+            h.turn *= limit / old_limit;
+            History full = h;
+            advance(full, step, limit);
+            const double rescaled = elastic(h, limit).fraction.norm() * cap;
+            const double by_load = before - rescaled;
+            const double by_step = rescaled - std::min(elastic(full, limit).fraction.norm(), 1.0) * cap;
+            if (by_step > 0 && by_load > 0) {
+                if (by_load < by_step) advance(h, (1 - by_load / by_step) * step, limit);
+            } else {
+                h = full;
+            }
+        } else {
+            if (old_limit > 0 && limit != old_limit) {  // same load, other stiffness: the same force
+                h.delta *= limit / old_limit;
+                h.turn *= limit / old_limit;
+            }
+            advance(h, step, limit);
         }
-        h.delta += step;
         const Elastic now = elastic(h, limit);
         const double size = now.fraction.norm();
         if (now.u >= 1 || size >= 1) {  // gross sliding along the branch's travel

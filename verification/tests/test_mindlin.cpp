@@ -2,7 +2,7 @@
 // contact of Chung & Ooi's (2011) test 4: an aluminium-oxide sphere (R = 2.5 mm, E = 380 GPa, nu = 0.23,
 // rho = 4000 kg/m^3) on a rigid plane, so 1/E* = (1-nu^2)/E and G* = G/(2-nu), G = E/(2(1+nu)), computed here
 // from E and nu. Hertz: N = (4/3) E* sqrt(R) s^(3/2), a = sqrt(R s), k_n = 2 E* a; Mindlin: k_t0 = 8 G* a,
-// slip displacement delta_max = 3 mu N/(2 k_t0). Tests 1-3 drive the law directly (restitution 1: no damping).
+// slip displacement delta_max = 3 mu N/(2 k_t0). Tests 1-4 drive the law directly (restitution 1: no damping).
 //   1. virgin curve at constant N: F = mu N (1 - (1 - delta/delta_max)^(3/2)), F = mu N beyond (rel. 1e-9:
 //      the law evaluates this form, only the sum of the steps rounds);
 //   2. Masing loop +-A at constant N: dissipated work against the closed form derived below (rel. 1e-4:
@@ -11,12 +11,19 @@
 //      stored state together, no relative motion) keeps |F| and F turns with it: |F| - |F0| and |F - R F0|
 //      within phi dphi |F0| = 1.6e-4 |F0| (each stored vector's projection onto the new plane is exact to
 //      O(dphi^2) a step, so the drift after phi is O(phi dphi));
-// The load-increase and load-decrease cases of Mindlin & Deresiewicz (1953) and Chung & Ooi's oblique impacts
-// fail on this law (it recomputes the stored force from the whole displacement while N grows); they land with
-// the incremental fix (issue 11; parked in git history, see the README's verification section).
+//   4. Mindlin & Deresiewicz (1953), growing and falling load: an oblique force of fixed direction (T = c N,
+//      c = mu/2) applied and removed: no slip either way, dT = k_t0(a) d delta, so delta = c E* s/(4 G*) and
+//      T = c N on the way up and back down (rel. 1 %: 4000 steps a leg); N raised at fixed delta: the new
+//      annulus carries no traction, T unchanged (rel. 1e-6);
+//   5. oblique impacts 5-30 deg (test 4: |V| = 3.9 m/s, mu = 0.092, e = 0.98) through the two-body driver:
+//      centre-of-mass tangential restitution e_t and rebound spin against (a) the paper's Al-oxide curves
+//      (reference-data/, digitised copy from Kratos) and (b) an independent integration of the exact
+//      Cattaneo-Mindlin contact (Maw, Barber & Fawcett's model) written here; rel. 3 % each.
 #define BOOST_TEST_MODULE mindlin
 #include "common.hpp"
 
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 using namespace soildem;
@@ -146,4 +153,162 @@ BOOST_AUTO_TEST_CASE(rigid_rotation_of_the_pair_turns_the_force_with_it) {
     const double drift = steps * dphi * dphi;  // O(phi dphi), see the header
     check_abs(worst_size, 0, drift, "rigid rotation through 90 deg: largest relative change of |F|");
     check_abs(worst_dir, 0, drift, "rigid rotation through 90 deg: largest |F - R F0|/|F0|");
+}
+
+BOOST_AUTO_TEST_CASE(oblique_force_of_fixed_direction_applied_and_removed) {
+    // Mindlin & Deresiewicz (1953): N and T grow together with dT/dN = c < mu, so no annulus slips and
+    // dT = k_t0(a) d delta = 8 G* a d delta while dN = 2 E* a ds; along T = c N that is d delta = c E*/(4 G*) ds.
+    // Taking the force off the same way slips nothing either: the path is reversible.
+    const double mu = 0.3, c_ratio = 0.5 * mu, s_max = kS0;
+    const double per_s = c_ratio * kEStar / (4 * kGStar);  // delta = per_s * s
+    Driven c(mu);
+    const int leg = 4000;
+    auto overlap = [&](int i) { return s_max * (i <= leg ? i : 2 * leg - i) / leg; };  // up, then back down
+    for (int i = 1; i < 2 * leg; ++i) {
+        const double s = overlap(i);
+        const Vec3 f = c.step(Vec3(per_s * (s - overlap(i - 1)), 0, 0), s);
+        const int j = i <= leg ? i : 2 * leg - i;
+        if (j % (leg / 4) != 0 && j != leg / 10) continue;
+        check_rel(-f.x(), c_ratio * hertz(s).n, 0.01,
+                  std::string(i <= leg ? "loading" : "unloading") + ": T = c N at s/s_max = " +
+                      std::to_string(double(j) / leg));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(normal_load_raised_at_fixed_displacement_keeps_the_force) {
+    const double mu = 0.3;
+    const Load l = hertz(kS0);
+    const double delta_max = 1.5 * mu * l.n / l.kt0;
+    Driven c(mu);
+    Vec3 f0 = Vec3::Zero();
+    for (int i = 0; i < 1000; ++i) f0 = c.step(Vec3(0.5 * delta_max / 1000, 0, 0), kS0);  // virgin, T = 0.65 mu N
+    for (int i = 1; i <= 1000; ++i) {
+        const double s = kS0 * (1 + 3.0 * i / 1000);  // N grows 8-fold
+        const Vec3 f = c.step(Vec3::Zero(), s);
+        if (i % 250 == 0)
+            check_rel(f.x(), f0.x(), 1e-6, "T at fixed delta with N x " + std::to_string(hertz(s).n / l.n));
+    }
+}
+
+// ---- 5. oblique impacts (Chung & Ooi 2011, test 4) -----------------------------------------------------------
+namespace {
+
+constexpr double kSpeed = 3.9, kMu = 0.092, kEps = 0.98;
+
+struct Rebound {
+    double et = 0;    ///< v_t'/v_t of the centre
+    double spin = 0;  ///< spin after, positive when friction rolled the sphere forward [rad/s]
+};
+
+Rebound law_impact(double theta_deg) {
+    InteractionSpec spec;
+    spec.restitution = kEps;
+    spec.friction_static = spec.friction_dynamic = kMu;
+    const double th = theta_deg * cf::pi / 180;
+    // the driver's default wall is rigid (E = inf), as in test 4
+    const auto setup = collision_setup(parse_combination("HSD-mindlin-none"), spec, kSphere, std::nullopt,
+                                       kSpeed * std::cos(th), kSpeed * std::sin(th), 0);
+    const auto r = run_two_body(setup);
+    BOOST_REQUIRE(!r.stuck);
+    return {r.tangential_restitution, r.rebound_spin};
+}
+
+/// Independent reference: the same impact with the exact Cattaneo-Mindlin contact under an arbitrary load
+/// history (the model Maw, Barber & Fawcett 1976/1981 integrated), by the method of dimensionality reduction
+/// (Popov & Hess 2015, ch. 5): the contact maps onto a row of independent springs at |x| < a under the profile
+/// x^2/R, each with normal stiffness E* dx and tangential stiffness 4 G* dx (the row: 2 E* a and 8 G* a),
+/// slipping where its tangential force exceeds mu times its normal force. A spring enters the contact
+/// unstrained and keeps its own history, which is Mindlin & Deresiewicz's rule for any path of N and T.
+/// The normal force is the library's HSD law (verified in normal_damping); the springs' capacities are scaled
+/// by N/N_elastic so their sum is mu N as the law's. Velocity Verlet as in the two-body driver.
+Rebound cattaneo_mindlin_impact(double theta_deg, int springs, int steps_per_contact) {
+    InteractionSpec spec;
+    spec.restitution = kEps;
+    const double m = kSphere.mass(), inertia = kSphere.inertia(), R = kRadius;
+    const PairMaterial pm = mix(kSphere.material, kRigid);
+    const auto hsd = HertzSpringDashpot::make(pm, sphere_wall(R, m), spec);
+    HertzSpringDashpot::History hh;
+    const double th = theta_deg * cf::pi / 180, vn0 = kSpeed * std::cos(th), vt0 = kSpeed * std::sin(th);
+    const double x_max = 1.05 * std::sqrt(R * cf::hertz_max_overlap(m, R, kEStar, vn0));
+    const double dx = x_max / springs;
+    const double dt = cf::hertz_contact_time(m, R, kEStar, vn0) / steps_per_contact;
+    std::vector<double> ux(springs, 0.0);
+    double s = 0, vn = vn0, vt = vt0, w = 0, fn = 0, ft = 0;  // w: spin rolling the sphere forward
+    bool touched = false;
+    for (long i = 0; i < 20L * steps_per_contact; ++i) {
+        vn -= 0.5 * dt * fn / m, vt += 0.5 * dt * ft / m, w -= 0.5 * dt * R * ft / inertia;
+        s += dt * vn;
+        const double slip = (vt - R * w) * dt;  // contact point's tangential displacement this step
+        fn = ft = 0;
+        if (s > 0) {
+            touched = true;
+            Kinematics k;
+            k.s = s;
+            k.s_dot = vn;
+            fn = HertzSpringDashpot::force(hsd, hh, k).force;
+            const double elastic = cf::hertz_force(kEStar, R, s);
+            const double cap_per_depth = kMu * kEStar / (4 * kGStar) * (elastic > 0 ? fn / elastic : 0);
+            double t = 0;
+            for (int j = 0; j < springs; ++j) {
+                const double x = (j + 0.5) * dx, depth = s - x * x / R;
+                if (depth <= 0) {
+                    ux[j] = 0;
+                    continue;
+                }
+                const double cap = cap_per_depth * depth;
+                ux[j] = std::clamp(ux[j] + slip, -cap, cap);
+                t += ux[j];
+            }
+            ft = -2 * 4 * kGStar * dx * t;  // both halves of the row
+        } else {
+            std::fill(ux.begin(), ux.end(), 0.0);
+            if (touched && vn < 0) break;
+        }
+        vn -= 0.5 * dt * fn / m, vt += 0.5 * dt * ft / m, w -= 0.5 * dt * R * ft / inertia;
+    }
+    BOOST_REQUIRE(touched && s < 0);
+    return {vt / vt0, w};
+}
+
+struct Point {
+    double theta, value;
+};
+/// The Al-oxide rows at theta <= 31 deg of a reference-data CSV (series,theta_deg,value; '#' comments).
+std::vector<Point> published(const std::string& file) {
+    std::ifstream in(std::string(SOILDEM_REFERENCE_DATA_DIR) + "/" + file);
+    BOOST_REQUIRE_MESSAGE(in, "cannot read reference-data/" << file);
+    std::vector<Point> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line.rfind("series,", 0) == 0) continue;
+        std::stringstream cells(line);
+        std::string series, theta, value;
+        std::getline(cells, series, ',');
+        std::getline(cells, theta, ',');
+        std::getline(cells, value, ',');
+        if (series == "Al_oxide" && std::stod(theta) <= 31) rows.push_back({std::stod(theta), std::stod(value)});
+    }
+    BOOST_REQUIRE_EQUAL(rows.size(), 6u);
+    return rows;
+}
+
+}  // namespace
+
+// Each run is at the digitised angle itself, so no interpolation enters (e_t falls steeply below 15 deg).
+BOOST_AUTO_TEST_CASE(oblique_impacts_against_the_published_curves) {
+    for (const Point& p : published("chung_ooi_test4_tangential_restitution.csv"))
+        check_rel(law_impact(p.theta).et, p.value, 0.03,
+                  "Chung & Ooi test 4 e_t at " + std::to_string(p.theta) + " deg");
+    for (const Point& p : published("chung_ooi_test4_rebound_spin.csv"))  // the paper's spin is negative
+        check_rel(law_impact(p.theta).spin, -p.value, 0.03,
+                  "Chung & Ooi test 4 rebound spin [rad/s] at " + std::to_string(p.theta) + " deg");
+}
+
+BOOST_AUTO_TEST_CASE(oblique_impacts_against_the_exact_cattaneo_mindlin_contact) {
+    for (const double theta : {5.0, 10.0, 15.0, 20.0, 25.0, 30.0}) {
+        const Rebound law = law_impact(theta), ref = cattaneo_mindlin_impact(theta, 2000, 4000);
+        const std::string at = " at " + std::to_string(static_cast<int>(theta)) + " deg";
+        check_rel(law.et, ref.et, 0.03, "e_t against the Cattaneo-Mindlin contact" + at);
+        check_rel(law.spin, ref.spin, 0.03, "rebound spin against the Cattaneo-Mindlin contact" + at);
+    }
 }
