@@ -15,10 +15,26 @@
 //      c = mu/2) applied and removed: no slip either way, dT = k_t0(a) d delta, so delta = c E* s/(4 G*) and
 //      T = c N on the way up and back down (rel. 1 %: 4000 steps a leg); N raised at fixed delta: the new
 //      annulus carries no traction, T unchanged (rel. 1e-6);
-//   5. oblique impacts 5-30 deg (test 4: |V| = 3.9 m/s, mu = 0.092, e = 0.98) through the two-body driver:
-//      centre-of-mass tangential restitution e_t and rebound spin against (a) the paper's Al-oxide curves
-//      (reference-data/, digitised copy from Kratos) and (b) an independent integration of the exact
-//      Cattaneo-Mindlin contact (Maw, Barber & Fawcett's model) written here; rel. 3 % each.
+//   5. oblique impacts 5-30 deg (test 4: |V| = 3.9 m/s, angle theta from the normal, mu = 0.092, e_n = 0.98, no
+//      initial spin) through the two-body driver: centre-of-mass tangential restitution e_t = v_t'/v_t and rebound
+//      spin of the law against an independent integration of the exact Cattaneo-Mindlin contact (the model Maw,
+//      Barber & Fawcett 1976/1981 solved, written here by the method of dimensionality reduction), rel. 3 % each.
+//      Why that reference and not the digitised Chung & Ooi curves (reference-data/, Kratos's copy):
+//      - the curves' own quantities are the ones asserted here: theta from the normal, e_n = 0.98 applied and the
+//        centre of mass (above 32.5 deg both curves follow the rigid sliding formula e_t = 1 - mu (1+e)/tan theta,
+//        R w' = (5/2) mu (1+e) v_n, e.g. 0.781 and 545 rad/s at 40 deg; and at every angle their e_t and spin
+//        carry one impulse, w' = (5/2) v_t (1 - e_t)/R: 17.7 against the digitised 19.3 rad/s at 5 deg);
+//      - but their Al_oxide and Al_alloy series are DEM results, not Mindlin-Deresiewicz theory: a Hertz-Mindlin
+//        "no-slip" contact with the tangential force in total-displacement form, F_t = -8 G* a delta_t (EDEM's
+//        documented Hertz-Mindlin (no slip) model: help.altair.com/EDEM, creator_tree_physics), reproduces both
+//        series at 5-30 deg (e_t within 2.1 %, 0.964 and 0.918 at 5 deg against 0.948 and 0.899), asserted below
+//        (published_curves_are_the_total_displacement_no_slip_model), while the exact contact gives 0.737 and 0.700
+//        there. A spring whose stiffness is raised and lowered under a fixed stretch is not the contact Mindlin &
+//        Deresiewicz solved (its force is not incremental), and with mu large it ends an elastic impact (e_n = 1)
+//        with more energy than it began with (mu = 100 at 5 deg: e_t = 1.004);
+//      - the experiment plotted with them (Kharaz, Gorham & Salman 2001, Al-oxide spheres on glass, which they
+//        report as agreeing with Maw et al.) sides with the exact contact: e_t 0.746 at 4.2 deg, 0.599 at 20.2 deg
+//        and 0.690 at 30.4 deg against 0.748, 0.595 and 0.689 here (0.95, 0.62 and 0.68 on the digitised curve).
 #define BOOST_TEST_MODULE mindlin
 #include "common.hpp"
 
@@ -273,8 +289,8 @@ Rebound cattaneo_mindlin_impact(double theta_deg, int springs, int steps_per_con
 struct Point {
     double theta, value;
 };
-/// The Al-oxide rows at theta <= 31 deg of a reference-data CSV (series,theta_deg,value; '#' comments).
-std::vector<Point> published(const std::string& file) {
+/// The rows of one series at theta <= 31 deg of a reference-data CSV (series,theta_deg,value; '#' comments).
+std::vector<Point> published(const std::string& file, const std::string& which) {
     std::ifstream in(std::string(SOILDEM_REFERENCE_DATA_DIR) + "/" + file);
     BOOST_REQUIRE_MESSAGE(in, "cannot read reference-data/" << file);
     std::vector<Point> rows;
@@ -286,22 +302,76 @@ std::vector<Point> published(const std::string& file) {
         std::getline(cells, series, ',');
         std::getline(cells, theta, ',');
         std::getline(cells, value, ',');
-        if (series == "Al_oxide" && std::stod(theta) <= 31) rows.push_back({std::stod(theta), std::stod(value)});
+        if (series == which && std::stod(theta) <= 31) rows.push_back({std::stod(theta), std::stod(value)});
     }
     BOOST_REQUIRE_EQUAL(rows.size(), 6u);
     return rows;
 }
 
+/// What the published curves are: the same impact with a Hertz-Mindlin "no-slip" contact in total-displacement
+/// form, as EDEM documents its Hertz-Mindlin (no slip) model: F_n = (4/3) E* sqrt(R) s^(3/2) + 2 sqrt(5/6) beta
+/// sqrt(S_n m) v_n (v_n the approach speed), S_n = 2 E* a; F_t = -S_t delta_t - 2 sqrt(5/6) beta sqrt(S_t m) v_t
+/// (v_t the contact point's), S_t = 8 G* a, delta_t the whole tangential displacement since contact began;
+/// |F_t| <= mu F_n, the spring cut back to the limit when it slides; beta = -ln e / sqrt(pi^2 + ln^2 e).
+/// Not the library's law: a second, independent reference.
+Rebound total_displacement_no_slip_impact(const Body& sphere, double theta_deg) {
+    const double m = sphere.mass(), inertia = sphere.inertia(), R = sphere.radius;
+    const double nu = sphere.material.poisson, E = sphere.material.young;
+    const double e_star = E / (1 - nu * nu), g_star = E / (2 * (1 + nu)) / (2 - nu);
+    const double l = std::log(kEps), beta = -l / std::sqrt(cf::pi * cf::pi + l * l);
+    const double c = 2 * std::sqrt(5.0 / 6.0) * beta;
+    const double th = theta_deg * cf::pi / 180, vn0 = kSpeed * std::cos(th), vt0 = kSpeed * std::sin(th);
+    const double dt = cf::hertz_contact_time(m, R, e_star, vn0) / 4000;
+    double s = 0, vn = vn0, vt = vt0, w = 0, fn = 0, ft = 0, delta = 0;
+    bool touched = false;
+    for (long i = 0; i < 80000; ++i) {
+        vn -= 0.5 * dt * fn / m, vt += 0.5 * dt * ft / m, w -= 0.5 * dt * R * ft / inertia;
+        s += dt * vn;
+        const double vc = vt - R * w;  // contact point's tangential velocity
+        fn = ft = 0;
+        if (s > 0) {
+            touched = true;
+            const double a = std::sqrt(R * s), sn = 2 * e_star * a, st = 8 * g_star * a;
+            fn = std::max(0.0, cf::hertz_force(e_star, R, s) + c * std::sqrt(sn * m) * vn);  // vn: approach speed
+            delta += vc * dt;
+            const double spring = -st * delta;
+            ft = spring - c * std::sqrt(st * m) * vc;
+            if (std::abs(ft) > kMu * fn) {
+                ft = std::copysign(kMu * fn, ft);
+                delta = -std::copysign(kMu * fn, spring) / st;
+            }
+        } else {
+            delta = 0;
+            if (touched && vn < 0) break;
+        }
+        vn -= 0.5 * dt * fn / m, vt += 0.5 * dt * ft / m, w -= 0.5 * dt * R * ft / inertia;
+    }
+    BOOST_REQUIRE(touched && s < 0);
+    return {vt / vt0, w};
+}
+
 }  // namespace
 
-// Each run is at the digitised angle itself, so no interpolation enters (e_t falls steeply below 15 deg).
-BOOST_AUTO_TEST_CASE(oblique_impacts_against_the_published_curves) {
-    for (const Point& p : published("chung_ooi_test4_tangential_restitution.csv"))
-        check_rel(law_impact(p.theta).et, p.value, 0.03,
-                  "Chung & Ooi test 4 e_t at " + std::to_string(p.theta) + " deg");
-    for (const Point& p : published("chung_ooi_test4_rebound_spin.csv"))  // the paper's spin is negative
-        check_rel(law_impact(p.theta).spin, -p.value, 0.03,
-                  "Chung & Ooi test 4 rebound spin [rad/s] at " + std::to_string(p.theta) + " deg");
+// The digitised abscissae scatter +-0.2 deg about the paper's 5 deg steps; each model runs at the step itself
+// (at 5 deg the total-form e_t falls 0.1 a degree, so the digitised abscissa would be worth 2 %). The spin is
+// checked against 3 % of the curve's peak (617 rad/s): at 5 deg it is 19 rad/s, a few pixels of the figure.
+BOOST_AUTO_TEST_CASE(published_curves_are_the_total_displacement_no_slip_model) {
+    const Body alloy = sphere(kRadius, 70e9, 0.33, 2700);  // the paper's Al alloy sphere
+    const std::pair<std::string, Body> spheres[] = {{"Al_oxide", kSphere}, {"Al_alloy", alloy}};
+    for (const auto& [series, body] : spheres) {
+        for (const Point& p : published("chung_ooi_test4_tangential_restitution.csv", series)) {
+            const double theta = 5 * std::round(p.theta / 5);
+            check_rel(total_displacement_no_slip_impact(body, theta).et, p.value, 0.03,
+                      series + " e_t of the total-displacement no-slip model at " + std::to_string(int(theta)) +
+                          " deg");
+        }
+        for (const Point& p : published("chung_ooi_test4_rebound_spin.csv", series)) {  // the paper's spin is negative
+            const double theta = 5 * std::round(p.theta / 5);
+            check_abs(total_displacement_no_slip_impact(body, theta).spin, -p.value, 0.03 * 617,
+                      series + " spin [rad/s] of the total-displacement no-slip model at " +
+                          std::to_string(int(theta)) + " deg");
+        }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(oblique_impacts_against_the_exact_cattaneo_mindlin_contact) {
