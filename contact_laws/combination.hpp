@@ -1,11 +1,16 @@
 // A contact model: one normal, one tangential, one cohesion and one rolling law, composed in a fixed order.
 //
 //   1. normal    F_n from the overlap (and its rate)
-//   2. cohesion  F_a added along the normal: F = F_n + F_a  (F_a < 0 attracts)
+//   2. cohesion  F_a added along the normal: F = F_n + F_a  (F_a < 0 attracts); or, for a cohesion law that
+//                replaces the normal force (JKR, EEPA: LawInfo::replaces_normal), F from that law alone, which
+//                reads the normal law's parameters and history (so JKR on HSD and on HLS are one law)
 //   3. tangential capped by mu N with N = max(0, F + 2 F_adh): cohesion raises the cap as it raises the load
 //   4. rolling   limited by mu_r N R_r with the same N
 // Each law keeps its own history; the combination's history is just the four side by side.
 // A tangential or rolling history lives only while the bodies touch (overlap, or a JKR neck).
+// A parallel bond in the cohesion slot (LawInfo::parallel) adds nothing here: the contact is normal +
+// tangential + rolling, and the engine applies the bond beside it (`bond`, `form_bond`), at any gap, from its
+// formation to its break, with the bond's own kinematics (ParallelBond::pair_motion).
 // Added cohesion (cohesion/added_cohesion.hpp: a liquid bridge, an extra JKR), the same plain type in every
 // combination, goes on top of step 2: F = F_n + F_a + F_added, and the cap's 2 F_adh becomes
 // 2 (F_adh + F_adh,added); an added JKR neck counts as touching, a bridge across a gap only keeps the pair
@@ -13,6 +18,7 @@
 #pragma once
 
 #include "cohesion/added_cohesion.hpp"
+#include "cohesion/parallel_bond.hpp"
 #include "kinematics.hpp"
 
 #include <algorithm>
@@ -26,6 +32,7 @@ struct Combination {
     using Tangential = TangentialLaw;
     using Cohesion = CohesionLaw;
     using Rolling = RollingLaw;
+    static constexpr bool has_bond = Cohesion::info.parallel;
 
     struct Params {
         typename Normal::Params normal;
@@ -64,10 +71,20 @@ struct Combination {
             fb = AddedCohesion::force_at(p.added, h.added, k.s);
             fb_contact = h.added.jkr.neck;
         }
-        const NormalForce fn = Normal::force(p.normal, h.normal, k);
-        const CohesionForce fa = Cohesion::force(p.cohesion, h.cohesion, k);
+        NormalForce fn;
+        CohesionForce fa;
         ContactForce out;
-        out.normal = fn.force + fa.force + fb.force;
+        if constexpr (Cohesion::info.replaces_normal) {
+            const NormalAdhesiveForce f =
+                Cohesion::template force<Normal>(p.cohesion, h.cohesion, k, p.normal, h.normal);
+            fn = {f.force, f.stiffness, f.contact};
+            fa.pull_off = f.pull_off;
+            out.normal = fn.force + fb.force;
+        } else {
+            fn = Normal::force(p.normal, h.normal, k);
+            if constexpr (!has_bond) fa = Cohesion::force(p.cohesion, h.cohesion, k);
+            out.normal = fn.force + fa.force + fb.force;
+        }
         out.touching = fn.contact || fa.contact || fb_contact;
         out.active = out.touching || fa.force != 0 || fb.force != 0;
         if (!out.touching) {
@@ -79,6 +96,19 @@ struct Combination {
         out.tangential = Tangential::force(p.tangential, h.tangential, k, load);
         out.rolling_moment = Rolling::moment(p.rolling, h.rolling, k, load);
         return out;
+    }
+
+    // ---- a parallel bond (has_bond only) -------------------------------------------------------------
+    static bool bonded(const History& h) {
+        if constexpr (has_bond) return h.cohesion.bonded;
+        else return false;
+    }
+    static void form_bond(History& h, const Kinematics& k) {
+        if constexpr (has_bond) Cohesion::form(h.cohesion, k);
+    }
+    static BondForce bond(const Params& p, History& h, const ParallelBond::Motion& m) {
+        if constexpr (has_bond) return Cohesion::force(p.cohesion, h.cohesion, m.k, m.twist_rate, m.spin_n);
+        else return {};
     }
 };
 
