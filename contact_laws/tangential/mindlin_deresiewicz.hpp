@@ -1,6 +1,6 @@
 // Mindlin-Deresiewicz tangential law with Masing unloading (Mindlin & Deresiewicz 1953; Masing's rule as
 // used in DEM by Thornton 1991 and Di Renzo & Di Maio 2005; Rocky's slip limit as reconstructed in
-// ../shared/reference/contact-laws.md; load rescaling as Thornton et al. 2011 / LAMMPS `mindlin_rescale`).
+// ../shared/reference/contact-laws.md; falling load by Mindlin & Deresiewicz's annulus rule).
 //
 // Slip limit      delta_max = 3 mu N / (2 k_t0),  k_t0 = 8 G* a = (4 G*/E*) k_n
 //                 (= mu s E*/(4 G*) = mu s / sum_i (1-nu_i)/(2-nu_i) for a Hertz contact)
@@ -24,12 +24,25 @@
 //                 the branch's direction, its slipping annulus keeps its traction at mu p and the force also
 //                 gains mu dN (1 - theta), theta = sqrt(1 - u) = k_t/k_t0 (Thornton 1991):
 //                 s g(u') = (N_old/N) s g(u) + (1 - N_old/N)(1 - theta); a contact in full slip stays at mu N.
-//   falling       the stored force follows the load: delta and delta* are scaled by delta_max_new/delta_max_old,
-//                 so F falls in proportion to N (Thornton et al. 2011: without it an elastic oblique impact can end
-//                 with more energy than it began with). When the step also unloads the spring, the force falls by
-//                 the larger of the two drops, not their sum (the step is shortened by the rescaling's share), so
-//                 T = c N also holds on the way back down, and a contact sliding at mu N while the load falls
-//                 stays at mu N until the elastic unloading outruns the load.
+//   falling       (Mindlin & Deresiewicz 1953: the stick zone keeps its displacement, only the slipping annulus
+//                 follows the load; Popov & Hess 2015 ch. 5 for the same in the method of dimensionality reduction)
+//                 If the step unloads the force by no more than the load falls (F.d delta > 0 and |k_t0 d delta|
+//                 <= mu (N_old - N)) nothing slips: the force stays and a branch restarts here with S = 1 + F*.d/|d|
+//                 (as for a growing load), so T = c N also holds on the way down. Otherwise:
+//                   virgin curve: delta is kept, F = mu N g(|delta|/delta_max(N)) (exact: its stick zone keeps
+//                   delta, the annulus |delta| > c (s - x^2/R) follows the load: dF = -mu dN (1 - theta) at fixed
+//                   delta, theta = sqrt(1 - u)); a contact at the limit whose reverse step is smaller than the
+//                   limit's fall keeps sliding forward;
+//                   branch: F* is kept (the zone between the branch's stick radius and its turn keeps its
+//                   displacement) and the branch's slipping annulus gives up mu dN (1 - theta): with the scale S
+//                   kept as a fraction of mu N, s g(u') = (N_old/N) s g(u) - (N_old/N - 1)(1 - theta), as for a
+//                   growing load with the sign reversed. If the branch so reaches its end below mu N its scale is
+//                   widened to 1 + f*.D/|D| (it ends at mu N); if |F*| passes mu N the turning point is cut back to
+//                   mu N and the increment gives up the difference (Masing from full slip at the current load,
+//                   exact for a turn at full slip: delta - delta* shrinks by the fall of delta_max); an increment
+//                   used up means full slip along F*.
+//                 These are first order in dN; the one-turning-point state cannot hold a whole slip profile
+//                 (Thornton et al. 2011 discuss the alternatives; LAMMPS mindlin_rescale scales F with N instead).
 // Damping         -2 sqrt(5/6) zeta(eps) sqrt(m* k_t) v_t while sticking, k_t = (3/2)(mu N/delta_max) sqrt(1-u)
 //                 the current branch's stiffness; total capped at mu N. zeta = -ln eps / sqrt(pi^2 + ln^2 eps).
 // History         the displacement delta, the turning point delta* and the force there as a fraction of mu N,
@@ -37,8 +50,7 @@
 //                 mu N; branch and sliding flags.
 // Checked in verification/tests/test_mindlin.cpp (virgin curve, Masing work, rotation, the fixed-direction force
 // up and down, Chung & Ooi 2011 test 4 against an exact Cattaneo-Mindlin spring-row integration, the method of
-// dimensionality reduction of Popov & Hess 2015). The falling-load rescaling is the remaining approximation:
-// Mindlin & Deresiewicz keep delta and let only the slipping annulus follow the load.
+// dimensionality reduction of Popov & Hess 2015).
 // mu is mu_s while the contact sticks, mu_d once it slides. Pairs only with HSD (compatibility rule).
 // Parameters: G*, E* [Pa] (mixed), m* [kg], mu_s, mu_d, eps.
 #pragma once
@@ -121,22 +133,58 @@ struct MindlinDeresiewicz {
     static void keep_force(History& h, double old_limit, double limit, double ratio, bool slip_zone) {
         const Elastic e = elastic(h, old_limit);
         const double d = e.travel.norm();
-        if (d == 0) return;
+        if (h.branch) h.turn_fraction *= ratio;
+        if (d == 0) {
+            if (h.branch) h.turn *= limit / old_limit;
+            return;
+        }
         const double u = std::min(e.u, 1.0), s = h.branch ? h.scale : 1.0;
-        const double target = ratio * g(u) + (slip_zone ? (1 - ratio) * (1 - std::sqrt(1 - u)) / s : 0.0);
+        const double target =
+            std::max(ratio * g(u) + (slip_zone ? (1 - ratio) * (1 - std::sqrt(1 - u)) / s : 0.0), 0.0);
         const double stretch = g_inverse(std::min(target, 1.0)) / u * limit / old_limit;
         if (!h.branch) {
             h.delta *= stretch;
             return;
         }
-        h.turn_fraction *= ratio;
         h.turn *= limit / old_limit;
         h.delta = h.turn + stretch * e.travel;
+    }
+    /// Falling load, after the annulus has given up its share: F* is kept while the branch's scale is a
+    /// fraction of mu N, so the branch could end (u = 1) with |F| still below mu N. A branch ends on the slip
+    /// limit, so at that point its scale is widened to S = 1 + f*.D/|D| (the margin from the turning force to
+    /// mu N along the travel), keeping the force: the contact slides only once |F| reaches mu N.
+    static void widen_to_limit(History& h, double limit) {
+        const Elastic e = elastic(h, limit);
+        const double d = e.travel.norm();
+        if (d == 0 || e.u < 1) return;
+        const double need = 1 + h.turn_fraction.dot(e.travel) / d;
+        if (need <= h.scale) return;
+        const double inc = h.scale;  // g(1): the branch's whole increment
+        h.scale = need;
+        h.delta = h.turn + (g_inverse(std::min(inc / need, 1.0)) * need * limit / d) * e.travel;
+    }
+    /// Falling load below the turning point's force (|F*| > mu N): the part of the contact that kept its
+    /// displacement since the turn meets its limit, so F* is cut back to mu N and the branch's increment gives
+    /// up the difference (the force stays); an increment used up returns the contact to full slip along F*.
+    static void clip_turn(History& h, double limit) {
+        const double over = h.turn_fraction.norm();
+        if (over <= 1) return;
+        const Elastic e = elastic(h, limit);
+        const Vec3 unit = h.turn_fraction / over;
+        const double d = e.travel.norm();
+        const double left = d > 0 ? -(e.fraction - unit).dot(e.travel / d) : 0.0;
+        if (left <= 0) {  // the turning point is passed: full slip along F*
+            h.branch = false;
+            h.delta = -limit * unit;
+            return;
+        }
+        h.turn_fraction = unit;
+        h.delta = h.turn + (g_inverse(std::min(left / h.scale, 1.0)) * h.scale * limit / d) * e.travel;
     }
     /// Adds the step's displacement; a reversal starts a Masing branch first.
     static void advance(History& h, const Vec3& step, double limit) {
         const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
-        if (travel.dot(step) < 0) start_branch(h, limit, 2);
+        if (travel.dot(step) < 0 && (h.branch || (h.delta + step).norm() < limit)) start_branch(h, limit, 2);
         h.delta += step;
     }
 
@@ -166,20 +214,20 @@ struct MindlinDeresiewicz {
             if (stick && size > 0)
                 start_branch(h, limit, std::max(1 + elastic(h, limit).fraction.dot(step) / size, 1e-9));
             advance(h, step, limit);
-        } else if (cap < old_cap) {  // falling load: the force follows it, or the step's unloading if larger
-            const double before = elastic(h, old_limit).fraction.norm() * old_cap;
-            h.delta *= limit / old_limit;
-            h.turn *= limit / old_limit;
-            History full = h;
-            advance(full, step, limit);
-            const double rescaled = elastic(h, limit).fraction.norm() * cap;
-            const double by_load = before - rescaled;
-            const double by_step = rescaled - std::min(elastic(full, limit).fraction.norm(), 1.0) * cap;
-            if (by_step > 0 && by_load > 0) {
-                if (by_load < by_step) advance(h, (1 - by_load / by_step) * step, limit);
-            } else {
-                h = full;
+        } else if (cap < old_cap) {  // falling load: only the slipping annulus follows it
+            const double size = step.norm();
+            const Vec3 f_now = elastic(h, old_limit).fraction;
+            const bool stick = size > 0 && kt0 * size <= old_cap - cap && f_now.dot(step) > 0;
+            if (stick) {  // the step unloads the force at most as fast as the load falls: nothing slips
+                if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, false);
+                clip_turn(h, limit);
+                start_branch(h, limit, std::max(1 + elastic(h, limit).fraction.dot(step) / size, 1e-9));
+            } else if (h.branch && old_limit > 0) {
+                keep_force(h, old_limit, limit, old_cap / cap, true);
+                widen_to_limit(h, limit);
+                clip_turn(h, limit);
             }
+            advance(h, step, limit);
         } else {
             if (old_limit > 0 && limit != old_limit) {  // same load, other stiffness: the same force
                 h.delta *= limit / old_limit;
