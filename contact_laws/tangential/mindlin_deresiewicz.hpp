@@ -154,14 +154,14 @@ struct MindlinDeresiewicz {
     /// limit, so at that point its scale is widened to S = 1 + f*.D/|D| (the margin from the turning force to
     /// mu N along the travel), keeping the force: the contact slides only once |F| reaches mu N.
     static void widen_to_limit(History& h, double limit) {
-        const Elastic e = elastic(h, limit);
-        const double d = e.travel.norm();
-        if (d == 0 || e.u < 1) return;
-        const double need = 1 + h.turn_fraction.dot(e.travel) / d;
+        const Vec3 travel = h.delta - h.turn;
+        const double d = travel.norm();
+        if (d == 0 || d < h.scale * limit) return;  // not at the branch's end (u < 1)
+        const double need = 1 + h.turn_fraction.dot(travel) / d;
         if (need <= h.scale) return;
         const double inc = h.scale;  // g(1): the branch's whole increment
         h.scale = need;
-        h.delta = h.turn + (g_inverse(std::min(inc / need, 1.0)) * need * limit / d) * e.travel;
+        h.delta = h.turn + (g_inverse(std::min(inc / need, 1.0)) * need * limit / d) * travel;
     }
     /// Falling load below the turning point's force (|F*| > mu N): the part of the contact that kept its
     /// displacement since the turn meets its limit, so F* is cut back to mu N and the branch's increment gives
@@ -216,8 +216,8 @@ struct MindlinDeresiewicz {
             advance(h, step, limit);
         } else if (cap < old_cap) {  // falling load: only the slipping annulus follows it
             const double size = step.norm();
-            const Vec3 f_now = elastic(h, old_limit).fraction;
-            const bool stick = size > 0 && kt0 * size <= old_cap - cap && f_now.dot(step) > 0;
+            const bool stick =
+                size > 0 && kt0 * size <= old_cap - cap && elastic(h, old_limit).fraction.dot(step) > 0;
             if (stick) {  // the step unloads the force at most as fast as the load falls: nothing slips
                 if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, false);
                 clip_turn(h, limit);
