@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -74,13 +75,17 @@ BOOST_AUTO_TEST_CASE(combination_lists) {
 }
 
 BOOST_AUTO_TEST_CASE(stems_of_the_17_are_the_committed_ones) {
-    // the 17's stems are unchanged (a resumed sweep finds the committed runs); the nine's use their ids alike
+    // the 17's stems are unchanged (a resumed sweep finds the committed runs); the nine's use their ids alike:
+    // the committed study holds exactly the runs of all+table1 at 5 seeds, the 17's among them
     std::set<std::string> committed;
     for (const auto& e : fs::directory_iterator(kSource + "/paper/table3_with_choices/sweep/runs"))
         if (e.path().extension() == ".json") committed.insert(e.path().stem().string());
-    std::set<std::string> planned;
-    for (const auto& r : plan_sweep(parse_combination_list("all"), 5)) planned.insert(r.stem);
+    std::set<std::string> planned, planned_17;
+    for (const auto& r : plan_sweep(parse_combination_list("all+table1"), 5)) planned.insert(r.stem);
+    for (const auto& r : plan_sweep(parse_combination_list("all"), 5)) planned_17.insert(r.stem);
     BOOST_TEST((planned == committed));
+    BOOST_TEST(planned_17.size() == 85u);
+    BOOST_TEST(std::includes(committed.begin(), committed.end(), planned_17.begin(), planned_17.end()));
     const auto nine = plan_sweep(parse_combination_list("table1"), 2);
     BOOST_TEST_REQUIRE(nine.size() == 18u);
     std::set<std::string> stems;
