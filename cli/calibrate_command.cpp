@@ -8,6 +8,7 @@
 #include "soils/src/sweep.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 
 #ifndef SOILDEM_SOURCE_DIR
@@ -19,7 +20,7 @@ namespace soildem::cli {
 void add_calibrate_command(CLI::App& app) {
     struct Options {
         std::string config, out = "calibration", measured = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table4_measured.csv";
-        std::string combos = "all+table1";
+        std::string combos = "all+table1", journal;
         int jobs = 2;
         unsigned long seed = 1;
     };
@@ -30,6 +31,9 @@ void add_calibrate_command(CLI::App& app) {
     cmd->add_option("--measured", o->measured, "measured cells (Table 4 format)")->capture_default_str();
     cmd->add_option("--combos", o->combos, "combinations as for sweep: all (the 17), table1 (the nine of Table 1 not in "
                     "Table 2), all+table1, or a comma-separated list")->capture_default_str();
+    cmd->add_option("--journal", o->journal, "JSON-lines file of the runs made (default OUT/calibration_runs.jsonl): "
+                    "runs already in it are not made again, so a killed calibration resumes; delete it after a change "
+                    "that moves trajectories");
     cmd->add_option("--jobs", o->jobs, "runs at a time")->capture_default_str();
     cmd->add_option("--seed", o->seed, "seed of every run")->capture_default_str();
     cmd->callback([o] {
@@ -38,7 +42,10 @@ void add_calibrate_command(CLI::App& app) {
         require(o->jobs >= 1 && o->jobs <= 64, "jobs", o->jobs, "[1, 64]");
         const std::vector<ModelChoice> all = parse_combination_list(o->combos);
         const auto t0 = std::chrono::steady_clock::now();
-        const auto curves = calibration_curves(base, all, o->seed, o->jobs);
+        const std::string journal = o->journal.empty() ? o->out + "/calibration_runs.jsonl" : o->journal;
+        std::filesystem::create_directories(std::filesystem::path(journal).parent_path().empty()
+                                                ? std::filesystem::path(".") : std::filesystem::path(journal).parent_path());
+        const auto curves = calibration_curves(base, all, o->seed, o->jobs, journal);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         write_calibration(o->out, curves, read_measured(o->measured), o->config.empty() ? "(defaults)" : o->config, wall);
     });

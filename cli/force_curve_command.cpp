@@ -6,7 +6,8 @@
 //   --path tangential  s: 0 -> --max-overlap (preload, not plotted), then held; the tangential displacement
 //                      delta (along y) goes 0 -> +A (forward), +A -> -A (back), -A -> +A (forward again).
 // Each step moves s (or delta) by a tiny increment ds; the rate |s_dot| (or |v_t|) is --speed and the step's
-// dt = ds / speed, so rate-dependent parts (dashpots) see a consistent history.
+// dt = ds / speed, so rate-dependent parts (dashpots) see a consistent history. A parallel bond forms when the
+// path first comes within bond_formation_gap and adds its force (column `bonded`) until it breaks.
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -38,7 +39,7 @@ struct ForceCurveOptions {
 struct Row {
     std::string leg;
     double s, s_dot, delta, normal, tangential;
-    bool touching;
+    bool touching, bonded;
 };
 
 struct Leg {
@@ -68,11 +69,27 @@ Curve drive(const ContactSetup& c, const ForceCurveOptions& o) {
 
     Kinematics k;
     k.n = Vec3::UnitX();
+    bool bond_formed = false;  // a parallel bond forms once, when the path first comes within bond_formation_gap
     auto eval = [&](const std::string& leg, double delta) {
-        const bool in_reach = k.s > -curve.range - 1e-12;
-        const ContactForce f = in_reach ? Model::force(params, history, k) : ContactForce{};
+        if constexpr (Model::has_bond)
+            if (!bond_formed && k.s >= -c.spec.bond_formation_gap) {
+                Model::form_bond(history, k);
+                bond_formed = true;
+            }
+        const bool bonded = Model::bonded(history);
+        const bool in_reach = bonded || k.s > -curve.range - 1e-12;
+        ContactForce f = in_reach ? Model::force(params, history, k) : ContactForce{};
         if (!in_reach) history = {};
-        curve.rows.push_back({leg, k.s, k.s_dot, delta, f.normal, f.tangential.y(), f.touching});
+        bool bond_carries = false;
+        if constexpr (Model::has_bond)
+            if (bonded) {  // the bond beside the contact; no spin, so its mid-gap contact point moves as k says
+                const ParallelBond::Motion m{.k = k};
+                const BondForce b = Model::bond(params, history, m);
+                f.normal += b.normal;
+                f.tangential += b.tangential;
+                bond_carries = b.bonded;
+            }
+        curve.rows.push_back({leg, k.s, k.s_dot, delta, f.normal, f.tangential.y(), f.touching, bond_carries});
     };
     // Moves s (normal) or delta (tangential) linearly from `from` to `to` in steps of at most ds.
     auto run_leg = [&](const Leg& leg, bool normal, double& delta, double ds) {
@@ -122,10 +139,11 @@ Curve drive(const ContactSetup& c, const ForceCurveOptions& o) {
 
 std::string curve_csv(const Curve& c) {
     std::ostringstream out;
-    out << "leg,overlap_m,overlap_rate_m_s,tangential_displacement_m,normal_force_N,tangential_force_N,touching\n";
+    out << "leg,overlap_m,overlap_rate_m_s,tangential_displacement_m,normal_force_N,tangential_force_N,touching,bonded\n";
     for (const Row& r : c.rows)
         out << r.leg << ',' << format_number(r.s) << ',' << format_number(r.s_dot) << ',' << format_number(r.delta) << ','
-            << format_number(r.normal) << ',' << format_number(r.tangential) << ',' << (r.touching ? 1 : 0) << '\n';
+            << format_number(r.normal) << ',' << format_number(r.tangential) << ',' << (r.touching ? 1 : 0) << ','
+            << (r.bonded ? 1 : 0) << '\n';
     return out.str();
 }
 
@@ -186,6 +204,18 @@ void write_png(const Curve& c, const ContactSetup& setup, const ForceCurveOption
         sub << "mu_s = " << format_number(setup.spec.friction_static) << ", mu_d = "
             << format_number(setup.spec.friction_dynamic) << ", held overlap " << format_number(c.max_overlap) << " m, ";
     sub << "rate " << format_number(setup.v_normal) << " m/s";
+    // a long parameter list (the bond's nine fields) wraps after a ", " once a line passes 80 characters
+    std::string wrapped;
+    std::size_t line = 0;
+    for (const char ch : sub.str()) {
+        if (ch == ' ' && line > 80 && !wrapped.empty() && wrapped.back() == ',') {
+            wrapped += '\n';
+            line = 0;
+            continue;
+        }
+        wrapped += ch;
+        ++line;
+    }
 
     std::ostringstream gp;
     gp << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
@@ -194,7 +224,7 @@ void write_png(const Curve& c, const ContactSetup& setup, const ForceCurveOption
           "  set terminal png size 1000,680\n"
           "}\n"
        << "set output " << gnuplot_quote(o.png + ".tmp") << "\n"
-       << "set title " << gnuplot_double_quote(title.str() + "\n" + sub.str()) << " noenhanced\n"
+       << "set title " << gnuplot_double_quote(title.str() + "\n" + wrapped) << " noenhanced\n"
        << "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\nset key top left box opaque\n";
     if (normal)
         gp << "set xlabel 'overlap s [um]  (< 0: gap)'\nset ylabel 'normal force F_n [mN]  (> 0 repulsive)'\n";

@@ -143,9 +143,12 @@ void add_report_command(CLI::App& app) {
             const std::string scenario = "table3_with_choices";
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
             const std::vector<ModelChoice> all = parse_combination_list("all+table1");  // the 17, then the nine
-            std::fprintf(stderr, "[calibration] %zu combinations x 5 cohesion values ...\n", all.size());
+            std::fprintf(stderr, "[calibration] %zu combinations, each on its strength's grid ...\n", all.size());
             const auto t0 = std::chrono::steady_clock::now();
-            const auto curves = calibration_curves(load_config(config), all, 1, r->jobs);
+            std::filesystem::create_directories(r->out + "/" + scenario);
+            // journalled beside the map, as the sweep keeps its runs: a resumed reproduce makes only what is new
+            const auto curves = calibration_curves(load_config(config), all, 1, r->jobs,
+                                                   r->out + "/" + scenario + "/calibration_runs.jsonl");
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_calibration(r->out + "/" + scenario, curves, read_measured(kData + "table4_measured.csv"),
                               "soils/scenarios/" + scenario + ".json", wall);

@@ -58,6 +58,7 @@ struct InteractionSpec {
     double bond_shear_strength = 1e4;
     double bond_moment_factor = 1.0;
     bool bond_compression_breaks = false;
+    double bond_friction_angle = 0.0;  ///< rad; > 0: Mohr-Coulomb shear strength tau_c - sigma tan(phi)
     double bond_formation_gap = 0.0;
     double rolling_friction = 0.0;
     double rolling_damping_ratio = 1.0;

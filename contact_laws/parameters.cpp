@@ -66,7 +66,7 @@ const std::vector<Field<InteractionSpec>>& interaction_fields() {
          .note = "(0 = k_n/2.5)", .help = "parallel bond shear stiffness per area k_s (0: k_n/2.5)", .omit_when_default = true},
         {.name = "bond_tensile_strength", .number = &S::bond_tensile_strength, .unit = "Pa", .range = kPositive,
          .help = "parallel bond tensile strength sigma_c (breaks at -F_n/A + beta |M_b| R_b/I >= sigma_c)",
-         .omit_when_default = true, .grid = {1e3, 3e3, 1e4, 3e4, 1e5}},
+         .omit_when_default = true, .grid = {300, 1000, 1500, 2000, 2500, 3000}},  // heap at 1 kPa, column at 3
         {.name = "bond_shear_strength", .number = &S::bond_shear_strength, .unit = "Pa", .range = kPositive,
          .help = "parallel bond shear strength tau_c (breaks at |F_s|/A + beta |M_t| R_b/J >= tau_c)", .omit_when_default = true},
         {.name = "bond_moment_factor", .number = &S::bond_moment_factor, .range = kFraction,
@@ -75,6 +75,10 @@ const std::vector<Field<InteractionSpec>>& interaction_fields() {
         {.name = "bond_compression_breaks", .flag = &S::bond_compression_breaks,
          .help = "parallel bond: compression breaks it too (|F_n| in sigma_max, the LIGGGHTS-INL variant)",
          .omit_when_default = true},
+        {.name = "bond_friction_angle", .number = &S::bond_friction_angle, .unit = "rad",
+         .range = {.hi = M_PI / 2, .text = "[0, pi/2)"}, .note = "(0 = Potyondy-Cundall's constant tau_c)",
+         .help = "parallel bond friction angle phi (PFC >= 5's Mohr-Coulomb variant): the shear strength is "
+         "bond_shear_strength - sigma tan(phi), sigma = -F_n/A tension positive", .omit_when_default = true},
         {.name = "bond_formation_gap", .number = &S::bond_formation_gap, .unit = "m", .range = kNonNegative,
          .help = "parallel bonds form between particles closer than this gap (repose: once the fill has settled; "
          "collide: when the spheres first come that close)", .omit_when_default = true},

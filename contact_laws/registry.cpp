@@ -111,22 +111,22 @@ const std::vector<PaperCombination>& table1_combinations() {
     return table;
 }
 
-std::string combination_id(const ModelChoice& c) {
+namespace {
+// The id of the row of `lists` that holds c, rolling aside (no row names a rolling law); "" if none does.
+template <class... Lists>
+std::string id_in(const ModelChoice& c, const Lists&... lists) {
     ModelChoice plain = c;
     plain.rolling = law_id<NoRolling>;
-    for (const auto* list : {&paper_combinations(), &table1_combinations()})
+    for (const auto* list : {&lists...})
         for (const auto& row : *list)
             if (row.choice == plain) return row.id;
     return "";
 }
+}  // namespace
 
-std::string paper_id(const ModelChoice& c) {
-    ModelChoice plain = c;
-    plain.rolling = law_id<NoRolling>;
-    for (const auto& row : paper_combinations())
-        if (row.choice == plain) return row.id;
-    return "";
-}
+std::string combination_id(const ModelChoice& c) { return id_in(c, paper_combinations(), table1_combinations()); }
+
+std::string paper_id(const ModelChoice& c) { return id_in(c, paper_combinations()); }
 
 ModelChoice parse_combination(std::string_view text, bool paper_only) {
     for (const auto* list : {&paper_combinations(), &table1_combinations()})

@@ -55,6 +55,8 @@ check "collide EEPA" "$soildem" collide --normal HLS --tangential coulomb --cohe
 check "collide HSCM-adhesion" "$soildem" collide --combo HLS-linear-HSCM-adhesion --adhesion-stiffness-ratio 0.2 --json
 check "collide bond breaks" bash -c "'$soildem' collide --combo 3.2.4 --bond-formation-gap 1e-5 --bond-tensile-strength 100 --speed 0.5 --json | grep -q '\"stuck\": false'"
 check "force-curve EEPA" "$soildem" force-curve --combo 2.2.5 --work-of-adhesion 1 --out "$tmp/eepa.csv" --png "$tmp/eepa.png"
+check "force-curve bond" "$soildem" force-curve --combo 3.2.4 --out "$tmp/bond.csv"
+check "force-curve bond pulls, then breaks" bash -c "awk -F, 'NR > 1 && \$8 == 1 && \$5 < 0 { n++ } END { exit !(n > 10 && \$8 == 0) }' '$tmp/bond.csv'"
 check "refuses poisson 0.6" refused "poisson" collide --poisson 0.6
 check "refuses young -1" refused "young" collide --young -1
 check "refuses radius 0" refused "radius" collide --radius 0

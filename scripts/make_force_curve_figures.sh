@@ -31,6 +31,10 @@ mkdir -p "$out"
 "$soildem" force-curve --combo 2.2.6 --adhesion-stiffness-ratio 0.3 --max-overlap 2e-4 --unload-to 0.4 \
   --png "$out/force_curve_hscm_adhesion.png"
 
+# Parallel bond (3.2.4, HSD with a bond of the defaults: k_n = E/(R1 + R2), sigma_c = tau_c = 10 kPa): formed at
+# touching, it adds k_n A s to Hertz while compressed and holds the pair in tension until -F_n/A = sigma_c.
+"$soildem" force-curve --combo 3.2.4 --max-overlap 1e-4 --unload-to 0.5 --png "$out/force_curve_bond.png"
+
 # LSD with linear cohesion (k_a 0.2, delta_a 50 um), driven at 0.1 m/s so the dashpot's loop shows.
 "$soildem" force-curve --normal LSD --tangential none --cohesion linear --stiffness-fraction 0.2 \
   --adhesive-distance 5e-5 --max-overlap 1e-4 --unload-to 0.5 --speed 0.1 \

@@ -170,18 +170,19 @@ struct ElastoPlasticAdhesion {
         const double dn = power(k.s, p.n);
         const double f_load = p.k1 * dn;
         const double f_unload = h.k2 * (dn - h.plastic_n);
-        double f, stiffness;
-        double adhesive = 0;  // kadh d^X
-        if (f_unload >= f_load) {  // virgin loading: a new maximum
+        const bool virgin = f_unload >= f_load;  // a new maximum overlap
+        if (virgin) {
             h.max_n = dn;
             h.k2 = unloading_stiffness(p, dn);
             h.plastic_n = (1 - p.k1 / h.k2) * dn;
             h.k_adh = adhesion_stiffness(p, h.plastic_n, h.k2);
+        }
+        const double adhesive = h.k_adh * power(k.s, p.chi);  // kadh d^X
+        double f, stiffness;
+        if (virgin) {
             f = f_load;
             stiffness = p.k1;
-            adhesive = h.k_adh * power(k.s, p.chi);
         } else {
-            adhesive = h.k_adh * power(k.s, p.chi);
             stiffness = h.k2;
             if (f_unload > -adhesive) {
                 f = f_unload;

@@ -23,8 +23,10 @@
 //   3. break check (P&C 2004; the moment factor beta of PFC >= 5, beta = 1 is P&C):
 //        sigma_max = -F_n/A + beta |M_b| R_b / I    (tension positive; F_n is compressive-positive, hence -)
 //        tau_max   =  |F_s|/A + beta |M_t| R_b / J
-//      the bond breaks when sigma_max >= sigma_c or tau_max >= tau_c. With compression_breaks (the
-//      LIGGGHTS-INL BREAKSTYLE_STRESS variant) sigma_max uses |F_n|, so a compressed bond can break too.
+//      the bond breaks when sigma_max >= sigma_c or tau_max >= tau_c. Two variants of the notes, as options:
+//      with compression_breaks (the LIGGGHTS-INL BREAKSTYLE_STRESS variant) sigma_max uses |F_n|, so a
+//      compressed bond can break too; with a friction angle phi > 0 (PFC >= 5's Mohr-Coulomb strength) the
+//      shear strength is tau_c - sigma tan(phi), sigma = -F_n/A tension positive (tau_c is then the cohesion c).
 // What ends a bond: only that criterion. Once broken it is broken for ever (History::broken): it returns zero
 //   force and moment, and form() will not re-form it, whatever the pair does afterwards (re-approach, contact).
 //   The step at which the criterion is met already returns zero (BondForce::broke_now); the mode that broke
@@ -44,7 +46,8 @@
 //   formed at a gap would pick up shear force just by turning.) Its torques on the bodies use the same arms.
 // Parameters (BondSpec; InteractionSpec fields named in info.parameters): lambda = radius_multiplier (> 0, 1),
 //   k_n, k_s [Pa/m] (> 0), sigma_c, tau_c [Pa] (> 0; +inf = unbreakable in that mode), beta = moment_factor
-//   in [0, 1] (1), compression_breaks (false).
+//   in [0, 1] (1), compression_breaks (false),
+//   friction_angle phi [rad] in [0, pi/2) (0).
 // History: bonded, broken, the mode, F_n, F_s, M_t, M_b and the previous normal.
 // Source: Potyondy & Cundall 2004 (Int. J. Rock Mech. Min. Sci. 41:1329); break criterion of PFC/P&C as in the
 //   notes; no code of LIGGGHTS, Kratos, LAMMPS or EDEM was used.
@@ -81,13 +84,14 @@ struct BondSpec {
     double shear_strength = kInfinity;     ///< tau_c [Pa]
     double moment_factor = 1;              ///< beta [-]
     bool compression_breaks = false;       ///< sigma_max with |F_n| (LIGGGHTS-INL variant)
+    double friction_angle = 0;             ///< phi [rad]: 0 = P&C's tau_c; > 0 PFC's c - sigma tan(phi)
 };
 
 struct ParallelBond {
     static constexpr LawInfo info{.slot = Slot::Cohesion, .name = "bond", .description = "parallel bond (Potyondy-Cundall)",
         .source = "Potyondy & Cundall 2004",
         .parameters = "bond_radius_multiplier bond_normal_stiffness bond_shear_stiffness bond_tensile_strength "
-                      "bond_shear_strength bond_moment_factor bond_compression_breaks bond_formation_gap",
+                      "bond_shear_strength bond_moment_factor bond_compression_breaks bond_friction_angle bond_formation_gap",
         .strength = "bond_tensile_strength", .table1 = "3.2", .table2 = false, .needs = kHertzianFamily,
         .parallel = true, .why = "Table 1's parallel bond model (HMB) is Hertz-Mindlin with bonding"};
 
@@ -105,6 +109,7 @@ struct ParallelBond {
         double shear_strength = kInfinity;    ///< tau_c [Pa]
         double moment_factor = 1;             ///< beta
         bool compression_breaks = false;
+        double friction_tan = 0;              ///< tan(phi) of the Mohr-Coulomb variant (0: P&C)
         double formation_gap = 0;             ///< bonds form across gaps up to this [m]
     };
 
@@ -147,6 +152,8 @@ struct ParallelBond {
         require(b.tensile_strength > 0, "bond_tensile_strength", b.tensile_strength, "(0, inf] Pa");
         require(b.shear_strength > 0, "bond_shear_strength", b.shear_strength, "(0, inf] Pa");
         require(b.moment_factor >= 0 && b.moment_factor <= 1, "bond_moment_factor", b.moment_factor, "[0, 1]");
+        require(b.friction_angle >= 0 && b.friction_angle < M_PI / 2, "bond_friction_angle", b.friction_angle,
+                "[0, pi/2) rad");
         Params p;
         const double r = b.radius_multiplier * std::min(r1, r2);
         const double r2b = r * r;
@@ -163,6 +170,7 @@ struct ParallelBond {
         p.shear_strength = b.shear_strength;
         p.moment_factor = b.moment_factor;
         p.compression_breaks = b.compression_breaks;
+        p.friction_tan = std::tan(b.friction_angle);
         return p;
     }
 
@@ -181,6 +189,7 @@ struct ParallelBond {
         b.shear_strength = spec.bond_shear_strength;
         b.moment_factor = spec.bond_moment_factor;
         b.compression_breaks = spec.bond_compression_breaks;
+        b.friction_angle = spec.bond_friction_angle;
         Params p = make_bond(r1, r2, b);
         p.formation_gap = spec.bond_formation_gap;
         return p;
@@ -201,6 +210,14 @@ struct ParallelBond {
         h = {};
         h.bonded = true;
         h.normal = k.n;
+    }
+
+    /// The shear strength at the bond's present normal stress [Pa]: tau_c (P&C), or with a friction angle
+    /// c - sigma tan(phi), c = tau_c, sigma = -F_n/A (the mean normal stress, tension positive; PFC >= 5):
+    /// tension weakens the bond in shear, compression strengthens it. <= 0 breaks it at any shear.
+    static double shear_strength(const Params& p, const History& h) {
+        if (p.friction_tan == 0) return p.shear_strength;
+        return p.shear_strength + p.friction_tan * h.normal_force / p.area;
     }
 
     static Stress stress(const Params& p, const History& h) {
@@ -241,8 +258,10 @@ struct ParallelBond {
         h.twist_moment -= p.ks_polar * twist_rate * k.dt;
         h.bending_moment -= p.kn_inertia * k.dt * k.w_roll;
         const Stress s = stress(p, h);
-        const double rn = s.normal / p.tensile_strength, rs = s.shear / p.shear_strength;
-        if (s.normal >= p.tensile_strength || s.shear >= p.shear_strength) {
+        const double tau_c = shear_strength(p, h);
+        const bool sheared = s.shear >= tau_c;
+        const double rn = s.normal / p.tensile_strength, rs = tau_c > 0 ? s.shear / tau_c : kInfinity;
+        if (s.normal >= p.tensile_strength || sheared) {
             const BondBreak mode = rs > rn ? BondBreak::shear
                                    : (p.compression_breaks && h.normal_force > 0) ? BondBreak::compression
                                                                                    : BondBreak::tension;

@@ -44,6 +44,14 @@ inline Body glass() { return sphere(10e-3, 48e9, 0.20, 2800); }
 /// The soil grain of the study (and of the peer runs): R = 2.5 mm, E = 1.4 MPa, nu = 0.35.
 inline Body soil_grain(double density = 2650) { return sphere(2.5e-3, 1.4e6, 0.35, density); }
 
+/// Two soil grains in contact, the pair of the cohesion suites (`using namespace soildem::test::grain_pair;`).
+namespace grain_pair {
+inline const Body kGrain = soil_grain();
+inline const double kMass = kGrain.mass();
+inline const PairMaterial kMix = mix(kGrain.material, kGrain.material);
+inline const PairGeometry kGeom = sphere_sphere(kGrain.radius, kMass, kGrain.radius, kMass);
+}  // namespace grain_pair
+
 inline ModelChoice choice(NormalId n, TangentialId t = law_id<NoFriction>, CohesionId c = law_id<NoCohesion>,
                           RollingId r = law_id<NoRolling>) {
     return {n, t, c, r};

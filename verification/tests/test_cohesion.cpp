@@ -2,7 +2,7 @@
 //   constant cohesion: force-separation step F = -F_a for s > -delta_a, F_a = f_c g min(m1, m2);
 //                      work to separate F_a delta_a (exact; tol 1e-4 from the quadrature);
 //   linear cohesion:   F = -k_a K (s + delta_a), K = E d / 2 for two identical spheres; work k_a K delta_a^2 / 2;
-//   JKR (HSD normal, eps = 1): the JKR force-overlap curve, pull-off F_c = 1.5 pi w R*, separation at
+//   JKR (HSD normal, eps = 1, and eps = 0.5 at a creeping rate): the JKR force-overlap curve, pull-off F_c = 1.5 pi w R*, separation at
 //                      s_f with F = -(5/9) F_c, first touch F = -(8/9) F_c (tol 1 %, measured far better),
 //                      energy lost per cycle W = 0.535442 F_c^(5/3) E*^(-2/3) R*^(-1/3) (1 %), and in the
 //                      two-body driver sticking below / rebound above V_s with rebound speed sqrt(v^2 - V_s^2) (1 %).
@@ -18,10 +18,7 @@ using namespace soildem::test;
 namespace {
 
 // Two soil grains (the study's particle).
-const Body kGrain = soil_grain();
-const double kMass = kGrain.mass();
-const PairMaterial kMix = mix(kGrain.material, kGrain.material);
-const PairGeometry kGeom = sphere_sphere(kGrain.radius, kMass, kGrain.radius, kMass);
+using namespace grain_pair;
 
 Kinematics at(double s, double dt = 1e-6) {
     Kinematics k;
@@ -105,29 +102,38 @@ BOOST_AUTO_TEST_CASE(cohesion_is_conservative_in_an_elastic_impact) {
 namespace {
 constexpr double kWork = 0.05;  // work of adhesion w [J/m^2]
 using JkrModel = Combination<HertzSpringDashpot, NoFriction, JohnsonKendallRoberts, NoRolling>;
-InteractionSpec jkr_spec() {
+InteractionSpec jkr_spec(double eps = 1.0) {
     InteractionSpec s;
-    s.restitution = 1.0;
+    s.restitution = eps;
     s.work_of_adhesion = kWork;
     return s;
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(jkr_quasi_static_load_unload) {
+namespace {
+/// The displacement-controlled cycle gap -> 3 |s_f| -> break at restitution eps, moving at `rate` [m/s]
+/// (s_dot = +rate approaching, -rate retreating, dt = step/rate): snap-in, pull-off, break, the loop's energy.
+void jkr_cycle(double eps, double rate) {
+    const std::string tag = "JKR eps " + format_value(eps) + ", rate " + format_value(rate) + " m/s: ";
     const double r = kGeom.radius_eff, e = kMix.young_eff;
     const double e_cf = cf::effective_modulus(1.4e6, 0.35, 1.4e6, 0.35), r_cf = kGrain.radius / 2;
     const double fc = cf::jkr_pull_off(kWork, r_cf), sf = cf::jkr_separation_overlap(kWork, r_cf, e_cf);
     BOOST_TEST_REQUIRE(std::abs(r / r_cf - 1) < 1e-12);
     BOOST_TEST_REQUIRE(std::abs(e / e_cf - 1) < 1e-12);
 
-    const auto p = JkrModel::make(kMix, kGeom, jkr_spec());
+    const auto p = JkrModel::make(kMix, kGeom, jkr_spec(eps));
+    const auto moving = [&](double s, double step) {
+        Kinematics k = at(s, std::abs(step) / rate);
+        k.s_dot = step > 0 ? rate : -rate;
+        return k;
+    };
     JkrModel::History h{};
     const double ds = -sf * 1e-5, top = -3 * sf;
     // approach from a gap: no force until touching, then F = -(8/9) F_c
     double first = 0, work = 0, s = 2 * sf, f_prev = 0;
     bool touched = false;
     for (; s < top; s += ds) {
-        const double f = JkrModel::force(p, h, at(s)).normal;
+        const double f = JkrModel::force(p, h, moving(s, ds)).normal;
         if (!touched && f != 0) {
             touched = true;
             first = f;
@@ -138,13 +144,13 @@ BOOST_AUTO_TEST_CASE(jkr_quasi_static_load_unload) {
         work += 0.5 * (f + f_prev) * ds * (touched ? 1 : 0);
         f_prev = f;
     }
-    check_rel(first / fc, cf::jkr_force_at_touching, 0.01, "JKR: force on first touching / F_c (-8/9)");
+    check_rel(first / fc, cf::jkr_force_at_touching, 0.01, tag + "force on first touching / F_c (-8/9)");
     // unload into negative overlap until the neck breaks
     double most_tensile = 0, last_force = 0, break_overlap = 0;
     // F(s) has an infinite slope at the branch point s_f, so the last force before the break converges like
     // sqrt(step): step 1e-3 finer over the last 1 % of the way.
     for (; s > 3 * sf; s -= (s - sf < -0.01 * sf ? 1e-3 * ds : ds)) {
-        const auto c = JkrModel::force(p, h, at(s));
+        const auto c = JkrModel::force(p, h, moving(s, -ds));
         if (!c.touching) {
             break_overlap = s;
             work -= 0.5 * f_prev * (s - sf < -0.01 * sf ? 1e-3 * ds : ds);
@@ -155,12 +161,23 @@ BOOST_AUTO_TEST_CASE(jkr_quasi_static_load_unload) {
         most_tensile = std::min(most_tensile, c.normal);
         last_force = c.normal;
     }
-    check_rel(-most_tensile, fc, 0.01, "JKR: pull-off (most tensile force) vs 1.5 pi w R*");
-    check_rel(break_overlap, sf, 0.01, "JKR: separation overlap s_f");
-    check_rel(last_force / fc, cf::jkr_force_at_separation, 0.01, "JKR: force at separation / F_c (-5/9)");
+    check_rel(-most_tensile, fc, 0.01, tag + "pull-off (most tensile force) vs 1.5 pi w R*");
+    check_rel(break_overlap, sf, 0.01, tag + "separation overlap s_f");
+    check_rel(last_force / fc, cf::jkr_force_at_separation, 0.01, tag + "force at separation / F_c (-5/9)");
     // the energy the loop dissipates (the loading curve minus the unloading curve)
-    check_rel(work, cf::jkr_energy_loss(kWork, r_cf, e_cf), 0.01, "JKR: loop energy W = 0.535442 F_c^5/3 E*^-2/3 R*^-1/3");
+    check_rel(work, cf::jkr_energy_loss(kWork, r_cf, e_cf), 0.01, tag + "loop energy W = 0.535442 F_c^5/3 E*^-2/3 R*^-1/3");
+}
+}  // namespace
 
+// eps = 1 (no dashpot) and eps = 0.5 (the study's) at a creeping 1e-6 m/s, where the dashpot's force is ~1e-4
+// F_c: the quasi-static JKR results must hold at eps < 1 too (before JKR had its own unclipped dashpot, HSD's
+// clip at eps < 1 capped the neck's pull).
+BOOST_AUTO_TEST_CASE(jkr_quasi_static_load_unload) {
+    jkr_cycle(1.0, 1e-6);
+    jkr_cycle(0.5, 1e-6);
+    const double e_cf = cf::effective_modulus(1.4e6, 0.35, 1.4e6, 0.35), r_cf = kGrain.radius / 2;
+    const double fc = cf::jkr_pull_off(kWork, r_cf);
+    const auto p = JkrModel::make(kMix, kGeom, jkr_spec());
     // the force-overlap curve: for contact radii on the stable branch, F(s(a)) = F_JKR(a)
     const double a0 = std::cbrt(9 * cf::pi * kWork * r_cf * r_cf / (2 * e_cf));  // zero-load radius
     for (double x : {0.4, 0.5, 0.63, 0.8, 1.0, 1.3, 1.8}) {

@@ -29,10 +29,7 @@ using namespace soildem::test;
 
 namespace {
 
-const Body kGrain = soil_grain();
-const double kMass = kGrain.mass();
-const PairMaterial kMix = mix(kGrain.material, kGrain.material);
-const PairGeometry kGeom = sphere_sphere(kGrain.radius, kMass, kGrain.radius, kMass);
+using namespace grain_pair;
 constexpr double kWork = 0.5, kEps = 0.5;
 using Model = Combination<HystereticLinearSpring, NoFriction, JohnsonKendallRoberts, NoRolling>;
 

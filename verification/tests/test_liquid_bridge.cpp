@@ -23,10 +23,7 @@ using namespace soildem::test;
 
 namespace {
 
-const Body kGrain = soil_grain();
-const double kMass = kGrain.mass();
-const PairMaterial kMix = mix(kGrain.material, kGrain.material);
-const PairGeometry kGeom = sphere_sphere(kGrain.radius, kMass, kGrain.radius, kMass);
+using namespace grain_pair;
 const PairGeometry kWallGeom = sphere_wall(kGrain.radius, kMass);
 const PairMaterial kWallMix = mix(kGrain.material, Material{kInfinity, 0.25, 1.0});
 

@@ -13,6 +13,8 @@
 //      driven in equal steps chosen so that the threshold falls inside a step break exactly at the step
 //      ceil(critical/increment), in the predicted mode; zero force afterwards, also on re-approach and after
 //      form() is called again; compression does not break a P&C bond but does with compression_breaks;
+//      the Mohr-Coulomb variant (c = 1e4 Pa, phi = 30 deg): shear strength 4226.50 Pa under 1e4 Pa tension
+//      (the notes' figure), 15773.50 Pa under 1e4 Pa compression, each breaking at its predicted step;
 //   4. the two-particle spin tests through pair_motion (the contact-point kinematics the engine will use):
 //      w1 = -w2 perpendicular to n is pure bending with zero slip, w1 = w2 pure shear with slip 2 R w, a spin
 //      about n twist only; each up to its break step;
@@ -321,6 +323,34 @@ BOOST_AUTO_TEST_CASE(compression_breaks_only_with_the_option) {
         check_abs(r.step, expected, 0, "compression_breaks: break step in compression = ceil(sigma_c/(k_n inc))");
         BOOST_TEST((c.h.mode == BondBreak::compression));
         stays_broken(c, push, "compression");
+    }
+}
+
+BOOST_AUTO_TEST_CASE(mohr_coulomb_shear_strength) {
+    // PFC >= 5's variant (notes 2.3, 2.4): c = 1e4 Pa, phi = 30 deg; under a tensile sigma = 1e4 Pa the shear
+    // strength is c - sigma tan(phi) = 4226.50 Pa (the notes' figure), under a compressive 1e4 Pa c + sigma
+    // tan(phi) = 15773.50 Pa. The bond is first pulled (or pushed) by 1e-6 m (sigma = k_n 1e-6 = 1e4 Pa, below
+    // sigma_c = 1.2e4), then sheared in equal steps: it breaks in shear at the step ceil(tau/(k_s inc)).
+    const double phi = M_PI / 6, c = kTauC, inc = 1.7e-9, sigma = 1e4;
+    check_rel(c - sigma * std::tan(phi), 4226.50, 5e-6, "Mohr-Coulomb: c - sigma tan(phi) vs notes [Pa]");
+    for (const double sign : {-1.0, 1.0}) {  // -1: pulled (tension), +1: pushed (compression)
+        BondSpec b = example(kSigmaC, c);
+        b.friction_angle = phi;
+        Driven bond(b);
+        bond.drive({.approach = sign * 1e-8}, 100);
+        const double tau_c = c + sign * sigma * std::tan(phi);
+        check_rel(Bond::shear_strength(bond.p, bond.h), tau_c, 1e-9,
+                  std::string(sign < 0 ? "tension" : "compression") + ": shear strength c -/+ sigma tan(phi) [Pa]");
+        const int expected = predicted_step(tau_c / kKs, inc);
+        const BreakRun r = drive_to_break(bond, {.slip = Vec3(0, 0.6, 0.8) * inc}, 2 * expected);
+        check_abs(r.step, expected, 0, std::string(sign < 0 ? "tension" : "compression") +
+                                           ": shear break step = ceil(tau_c/(k_s inc))");
+        BOOST_TEST((bond.h.mode == BondBreak::shear));
+    }
+    {  // phi = 0 is P&C's tau_c at any normal stress
+        Driven bond(example(kSigmaC, c));
+        bond.drive({.approach = -1e-8}, 100);
+        BOOST_TEST(Bond::shear_strength(bond.p, bond.h) == c);
     }
 }
 
