@@ -1,5 +1,8 @@
 #include "common.hpp"
 
+#include "contact_laws/contact_time.hpp"
+#include "contact_laws/json_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,6 +36,11 @@ int run_guarded(CLI::App& app, int argc, char** argv) {
         return 0;
     } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
+    } catch (const CLI::ConversionError& e) {  // "Could not convert: --young = text": lead with the flag's name
+        std::string what = e.what();
+        const std::string tag = "Could not convert: --";
+        if (what.rfind(tag, 0) == 0) what = what.substr(tag.size()) + " is not a value of that flag's type";
+        return fail(what + " (see `soildem --help`)", 2);
     } catch (const CLI::ParseError& e) {
         return fail(std::string(e.what()) + " (see `soildem --help`)", e.get_exit_code() != 0 ? 2 : 2);
     } catch (const InvalidParameter& e) {
@@ -80,7 +88,7 @@ PairGeometry ContactSetup::pair_geometry() const {
 
 CLI::Option* ContactOptions::add_flag(CLI::App* app, const std::string& name, bool& value, const std::string& help) {
     CLI::Option* opt = app->add_flag("--" + name, value, help);
-    entries_[name] = {opt, [&value](const json& j) { value = j.get<bool>(); }, name};
+    entries_[name] = {opt, setter(value), name};
     return opt;
 }
 
@@ -145,11 +153,11 @@ void ContactOptions::add_parameter_flags(CLI::App* app, const std::string& group
         if (f.flag) {
             bool& value = spec_.*(f.flag);
             opt = app->add_flag(names, value, help);
-            e = {opt, [&value](const json& j) { value = j.get<bool>(); }, flag};
+            e = {opt, setter(value), flag};
         } else {
             double& value = spec_.*(f.number);
             opt = app->add_option(names, value, help)->capture_default_str();
-            e = {opt, [&value](const json& j) { value = j.get<double>(); }, flag};
+            e = {opt, setter(value), flag};
         }
         opt->group(added ? added_group : group);
         entries_[flag] = e;
@@ -165,15 +173,8 @@ bool ContactOptions::given(const std::string& name) const {
 
 void ContactOptions::load_config() {
     if (config_.empty()) return;
-    std::ifstream in(config_);
-    if (!in) throw std::runtime_error("cannot read config " + config_);
-    json j;
-    try {
-        j = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error("config " + config_ + " is not valid JSON: " + e.what());
-    }
-    if (!j.is_object()) throw std::runtime_error("config " + config_ + " must hold one JSON object");
+    const json j = read_json_file(config_);
+    if (!j.is_object()) throw InvalidParameter("config " + config_ + " must hold one JSON object");
     for (const auto& [raw_key, value] : j.items()) {
         std::string key = raw_key;
         while (!key.empty() && key.front() == '-') key.erase(key.begin());
@@ -181,22 +182,18 @@ void ContactOptions::load_config() {
             if (c == '_') c = '-';
         auto it = entries_.find(key);
         if (it == entries_.end() || key == "config")
-            throw std::runtime_error("config " + config_ + ": unknown key '" + raw_key + "' (keys are the flag names)");
+            throw InvalidParameter(raw_key + ": unknown key in config " + config_ +
+                                   " (keys are the flag names without dashes, see --help)");
         if (it->second.option->count() > 0) continue;  // the command line wins
-        try {
-            it->second.set(value);
-        } catch (const json::exception&) {
-            throw std::runtime_error("config " + config_ + ": key '" + raw_key + "' has the wrong type (" +
-                                     value.dump() + ")");
-        }
+        it->second.set(value, raw_key);
         from_config_.insert(it->second.name);
     }
     // keys that exclude each other on the command line must do so in the file too
     if (given("combo") && (given("normal") || given("tangential") || given("cohesion")))
-        throw std::runtime_error("give either combo or normal/tangential/cohesion, not both");
-    if (given("wall") && wall_ && given("radius2")) throw std::runtime_error("give either radius2 or wall, not both");
+        throw InvalidParameter("combo: give either combo or normal/tangential/cohesion, not both");
+    if (given("wall") && wall_ && given("radius2")) throw InvalidParameter("wall: give either radius2 or wall, not both");
     if (given("angle") && given("tangential-speed"))
-        throw std::runtime_error("give either angle or tangential-speed, not both");
+        throw InvalidParameter("angle: give either angle or tangential-speed, not both");
 }
 
 ContactSetup ContactOptions::resolve() {
@@ -215,28 +212,46 @@ ContactSetup ContactOptions::resolve() {
     s.spec = spec_;
     // mu_d follows --friction when only that is given (a single friction coefficient), else Table 3's 0.25
     if (!given("friction-dynamic")) s.spec.friction_dynamic = given("friction-static") ? spec_.friction_static : 0.25;
-    validate(s.spec, "contact");
-    AddedCohesion::check(s.spec, info(s.model.normal), info(s.model.cohesion), "contact");
+    validate(s.spec, "");  // named by their flags, as the user wrote them
+    AddedCohesion::check(s.spec, info(s.model.normal), info(s.model.cohesion), "");
 
     require(radius_ > 0 && std::isfinite(radius_), "radius", radius_, "(0, inf) m");
     s.first.radius = radius_;
     s.first.material = Material{young_, poisson_, density_};
-    validate(s.first.material, "body1");
+    validate(s.first.material, "");
     if (wall_) {
         if (given("density2")) throw InvalidParameter("density2 has no meaning for a wall (--wall)");
         s.wall = Material{given("young2") ? young2_ : kInfinity, given("poisson2") ? poisson2_ : 0.25, 1.0};
-        validate(s.wall, "wall");
+        validate(s.wall, "", "2");
     } else {
         Body b;
         b.radius = given("radius2") ? radius2_ : radius_;
         require(b.radius > 0 && std::isfinite(b.radius), "radius2", b.radius, "(0, inf) m");
         b.material = Material{given("young2") ? young2_ : young_, given("poisson2") ? poisson2_ : poisson_,
                               given("density2") ? density2_ : density_};
-        validate(b.material, "body2");
+        validate(b.material, "", "2");
         s.second = b;
     }
-    validate_bridge_volume(s.spec, s.second ? std::min(s.first.radius, s.second->radius) : s.first.radius, "contact");
+    validate_bridge_volume(s.spec, s.second ? std::min(s.first.radius, s.second->radius) : s.first.radius, "");
 
+    require(std::isfinite(speed_), "speed", speed_, "finite m/s");
+    {  // materials without a finite contact time (rigid on rigid, a vanishing modulus, an infinite mass): name
+       // the flag the user gave (the first of these), its value, and why
+        const double t = contact_time_estimate(s.model, s.pair_material(), s.pair_geometry(), s.spec, std::max(speed_, 1e-3));
+        if (!(t > 0 && std::isfinite(t))) {
+            std::string flag = "young";
+            for (const char* f : {"young", "young2", "density", "density2", "radius", "radius2", "wall", "speed"})
+                if (given(f)) {
+                    flag = f;
+                    break;
+                }
+            const auto it = entries_.find(flag);
+            const std::string value = it != entries_.end() ? it->second.option->as<std::string>() : "";
+            throw InvalidParameter(flag + " = " + value + ": these bodies have no finite contact time (" + format_value(t) +
+                                   " s; young " + format_value(young_) + " Pa, density " + format_value(density_) +
+                                   " kg/m^3, radius " + format_value(radius_) + " m)");
+        }
+    }
     if (kinematics_ == Kinematics::Collision) {
         require(std::isfinite(speed_), "speed", speed_, "finite m/s");
         if (given("angle")) {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -64,8 +65,32 @@ public:
     template <class T>
     CLI::Option* add(CLI::App* app, const std::string& name, T& value, const std::string& help) {
         CLI::Option* opt = app->add_option("--" + name, value, help)->capture_default_str();
-        entries_[name] = {opt, [&value](const json& j) { value = j.get<T>(); }, name};
+        entries_[name] = {opt, setter(value), name};
         return opt;
+    }
+    /// Sets `value` from a config file's JSON value of exactly its type (no 1.5 -> 1, no "3" -> 3); a value of
+    /// another type is refused naming the key (InvalidParameter, "KEY = VALUE must be a number").
+    template <class T>
+    static std::function<void(const json&, const std::string&)> setter(T& value) {
+        return [&value](const json& j, const std::string& key) {
+            const char* wanted = nullptr;
+            if constexpr (std::is_same_v<T, bool>) wanted = j.is_boolean() ? nullptr : "true or false";
+            else if constexpr (std::is_integral_v<T>) {
+                const bool fits = j.is_number_unsigned()
+                                      ? j.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<T>::max())
+                                      : j.is_number_integer() && j.get<long long>() >= static_cast<long long>(std::numeric_limits<T>::min()) &&
+                                            j.get<long long>() <= static_cast<long long>(std::numeric_limits<T>::max());
+                wanted = fits ? nullptr : std::is_signed_v<T> ? "an integer of its type's range" : "a non-negative integer";
+            }
+            else if constexpr (std::is_floating_point_v<T>) wanted = j.is_number() ? nullptr : "a number";
+            else wanted = j.is_string() ? nullptr : "a string";
+            if (wanted) {
+                std::string shown = j.dump();
+                if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+                throw InvalidParameter(key + " = " + shown + " must be " + wanted);
+            }
+            value = j.get<T>();
+        };
     }
     CLI::Option* add_flag(CLI::App* app, const std::string& name, bool& value, const std::string& help);
 
@@ -81,7 +106,7 @@ private:
 
     struct Entry {
         CLI::Option* option = nullptr;
-        std::function<void(const json&)> set;
+        std::function<void(const json&, const std::string& key)> set;
         std::string name;  ///< the canonical name (an alias's entry points to its field's)
     };
     /// Adds one flag per row of the parameter table (contact_laws/parameters.hpp), bound to spec_.

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace soildem::cli {
@@ -27,7 +28,7 @@ struct ReposeOptions {
     unsigned long seed = 1;
     int threads = -1;
     double rolling_friction = -1;
-    bool json = false, quiet = false, no_png = false;
+    bool json = false, quiet = false, no_png = false, check = false, allow_long = false;
 };
 
 /// The progress line: stage and simulated time, redrawn in place on a terminal, a line every ~2 s otherwise.
@@ -62,8 +63,23 @@ void run(const ReposeOptions& o) {
     cfg.seed = o.seed;
     if (o.threads >= 0) cfg.numerics.threads = o.threads;
     if (o.benchmark_steps >= 0) cfg.numerics.benchmark_steps = o.benchmark_steps;
+    if (o.allow_long) cfg.numerics.max_steps = std::numeric_limits<double>::max();
     cfg = resolve_law_values(cfg);  // the scenario's values for this cohesion law (per_cohesion_law)
     validate(cfg);
+    if (o.check) {  // the plan only: validated, costed, nothing simulated or written
+        const RunPlan p = plan_run(cfg);
+        const json j = {{"combination", to_string(cfg.model)}, {"dt_s", p.dt}, {"simulated_time_bound_s", p.simulated_time},
+                        {"steps_bound", p.steps}, {"particles_estimate", std::round(p.particles)},
+                        {"wall_time_bound_s", p.wall_time}, {"wall_time_rate_particle_steps_per_s", kPlannedParticleStepsPerSecond},
+                        {"step_limit", p.step_limit}, {"within_limit", p.steps <= p.step_limit}};
+        if (o.json) print_json(j);
+        else
+            for (const auto& [key, value] : j.items())
+                std::printf("%-36s %s\n", key.c_str(),
+                            value.is_number_float() ? format_number(value.get<double>()).c_str() : value.dump().c_str());
+        check_run_length(cfg, p);
+        return;
+    }
     // refuse to start a run whose files could not be written
     const std::filesystem::path out(o.out);
     if (out.has_parent_path() && !std::filesystem::exists(out.parent_path()))
@@ -126,6 +142,10 @@ void add_repose_command(CLI::App& app) {
     cmd->add_option("--benchmark-steps", opts->benchmark_steps,
                     "benchmark case: after the fill, time this many steps of the packing at rest and stop");
     cmd->add_option("--dump-fill", opts->dump_fill, "write the packing after the fill (x y z r per line) to this file");
+    cmd->add_flag("--check", opts->check, "validate the configuration and print the run's plan (time step, step and "
+                  "wall-time bounds) without running it; exit 2 if the run-length guard would refuse it");
+    cmd->add_flag("--allow-long", opts->allow_long, "run even if the protocol's caps allow more steps than "
+                  "numerics.max_steps (the run-length guard)");
     cmd->add_flag("--json", opts->json, "print the figures as JSON only");
     cmd->add_flag("--quiet", opts->quiet, "no progress line");
     cmd->callback([opts] { run(*opts); });

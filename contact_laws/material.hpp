@@ -130,6 +130,13 @@ inline PairGeometry sphere_wall(double r, double m) {
 }
 
 /// Error for a parameter outside its allowed range; the message names the field, value and range.
+/// "who.name" (a configuration file's dotted path), or for who = "" the flag "name-with-dashes".
+inline std::string field_label(const std::string& who, std::string name) {
+    if (!who.empty()) return who + "." + name;
+    for (char& c : name) c = c == '_' ? '-' : c;
+    return name;
+}
+
 struct InvalidParameter : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };

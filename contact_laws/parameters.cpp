@@ -167,12 +167,17 @@ std::string parameter_summary(const LawInfo& law, const InteractionSpec& s) {
     return out;
 }
 
-void validate(const InteractionSpec& s, const std::string& who) { validate_fields(s, interaction_fields(), who); }
-void validate(const Material& m, const std::string& who) { validate_fields(m, material_fields(), who); }
+void validate(const InteractionSpec& s, const std::string& who, const InteractionSpec* defaults) {
+    validate_fields(s, interaction_fields(), who, "", defaults);
+}
+void validate(const Material& m, const std::string& who, const std::string& suffix) {
+    validate_fields(m, material_fields(), who, suffix);
+}
 
 void validate_bridge_volume(const InteractionSpec& s, double r_min, const std::string& who) {
+    if (s.bridge_volume == 0) return;  // no bridge
     const double v_min = 4.0 / 3.0 * M_PI * r_min * r_min * r_min;
-    require(s.bridge_volume < v_min, who + ".bridge_volume", s.bridge_volume,
+    require(s.bridge_volume < v_min, field_label(who, "bridge_volume"), s.bridge_volume,
             "[0, " + format_value(v_min) + ") m^3 (below the smaller particle's volume)");
 }
 

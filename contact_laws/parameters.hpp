@@ -74,14 +74,20 @@ std::vector<std::string> laws_reading(const std::string& field);
 std::string parameter_summary(const LawInfo& law, const InteractionSpec&);
 
 /// Throws InvalidParameter "who.name = value is outside the allowed range ..." for the first number field of
-/// `value` outside its range (any struct with a table of Field rows).
+/// `value` outside its range (any struct with a table of Field rows). The field is named as the user wrote
+/// it: "who.name" in a configuration file; with who = "" a command-line flag's "name" (and "name2" for the
+/// second body of `collide`, suffix "2").
 template <class T>
-void validate_fields(const T& value, const std::vector<Field<T>>& fields, const std::string& who) {
-    const auto field_value = [&](const char* name) {
+void validate_fields(const T& value, const std::vector<Field<T>>& fields, const std::string& who,
+                     const std::string& suffix = "", const T* their_defaults = nullptr) {
+    static const T struct_defaults{};
+    const T& defaults = their_defaults ? *their_defaults : struct_defaults;  // what the user started from
+    const auto row = [&](const char* name) -> const Field<T>& {
         for (const auto& g : fields)
-            if (std::string(g.name) == name) return value.*(g.number);
+            if (std::string(g.name) == name) return g;
         throw std::logic_error(std::string("no field ") + name);
     };
+    const auto field_value = [&](const char* name) { return value.*(row(name).number); };
     for (const auto& f : fields) {
         if (!f.number) continue;
         const double v = value.*(f.number);
@@ -89,12 +95,27 @@ void validate_fields(const T& value, const std::vector<Field<T>>& fields, const 
         const double hi = f.range.upper ? field_value(f.range.upper) + 1e-15 : f.range.hi;  // mu_d = mu_s allowed
         const bool above_lo = f.range.lo_open ? v > lo : v >= lo;
         const bool below_hi = f.range.hi_open ? v < hi : v <= hi;
-        require(above_lo && below_hi, who + "." + f.name, v, allowed_text(f));
+        if (above_lo && below_hi) continue;
+        // a bound set by another field: if that one is not at its default and this one is, the user wrote that
+        // one, so it leads ("geometry.cylinder_diameter = 1.5 m must be below geometry.base_diameter = 0.13 m")
+        const char* other = !above_lo ? f.range.lower : !below_hi ? f.range.upper : nullptr;
+        if (other && v == defaults.*(f.number) && field_value(other) != defaults.*(row(other).number)) {
+            const Field<T>& o = row(other);
+            const auto shown = [&](const Field<T>& g, double x) {
+                return field_label(who, g.name) + suffix + " = " + format_value(x) + (*g.unit ? std::string(" ") + g.unit : "");
+            };
+            throw InvalidParameter(shown(o, field_value(other)) + (!above_lo ? " must be below " : " must be at least ") +
+                                   shown(f, v) + (f.range.lower_factor != 1 && !above_lo
+                                                      ? " / " + format_value(f.range.lower_factor) : std::string()));
+        }
+        require(false, field_label(who, f.name) + suffix, v, allowed_text(f));
     }
 }
 
-void validate(const InteractionSpec&, const std::string& who);
-void validate(const Material&, const std::string& who);
+/// `defaults`: the values the user's file starts from (the configuration's, not the struct's), so a refusal
+/// that involves two fields leads with the one the user changed.
+void validate(const InteractionSpec&, const std::string& who, const InteractionSpec* defaults = nullptr);
+void validate(const Material&, const std::string& who, const std::string& suffix = "");
 
 /// The liquid of one bridge must be less than the smaller particle's volume (radius r_min [m]).
 void validate_bridge_volume(const InteractionSpec&, double r_min, const std::string& who);

@@ -1,5 +1,7 @@
 #include "config.hpp"
 
+#include "contact_laws/json_file.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -111,6 +113,18 @@ const std::vector<Field<Numerics>> kNumericsFields{
      .range = {.hi = 1, .lo_open = true, .hi_open = false},
      .help = "stop with a diagnosis if an overlap exceeds this fraction of R"}};
 
+// A repose particle is a real solid: the material table's ranges (any positive modulus, for collide's benchmark
+// materials) narrowed to the span of Ashby's modulus-density charts (Ashby 2011, Materials Selection in
+// Mechanical Design, 4th ed., ch. 4: foams and elastomers to diamond, foams to osmium). The walls stay open
+// (steel-stiff, or rigid at inf). A plausible but stiff particle can still be refused by the run-length guard.
+const std::vector<Field<Material>> kPlausibleParticle{
+    {.name = "young", .number = &Material::young, .unit = "Pa",
+     .range = {.lo = 1e4, .hi = 1.2e12, .hi_open = false, .text = "[1e4, 1.2e12]"},
+     .note = "(solids from soft foams to diamond, Ashby 2011; collide takes any value)"},
+    {.name = "density", .number = &Material::density, .unit = "kg/m^3",
+     .range = {.lo = 10, .hi = 2.3e4, .hi_open = false, .text = "[10, 2.3e4]"},
+     .note = "(solids from foams to osmium, Ashby 2011)"}};
+
 template <class T>
 std::string allowed(const std::vector<Field<T>>& fields, const char* name) {
     for (const auto& f : fields)
@@ -170,19 +184,36 @@ bool flag_of(const nlohmann::json& v, const std::string& path) {
     return v.get<bool>();
 }
 long integer_of(const nlohmann::json& v, const std::string& path, const char* allowed) {
-    if (!v.is_number_integer()) throw InvalidParameter(path + " = " + shown(v) + " must be an integer in " + allowed);
+    if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<unsigned long long>() > 1ULL << 62))
+        throw InvalidParameter(path + " = " + shown(v) + " must be an integer in " + allowed);
     return v.get<long>();
+}
+/// parse() of a law or combination name, its refusal led by the key and the value the user wrote.
+template <class Parse>
+auto named(const std::string& path, const nlohmann::json& v, Parse parse) {
+    try {
+        return parse();
+    } catch (const IncompatibleModel& e) {
+        throw IncompatibleModel(path + " = " + shown(v) + ": " + e.what());
+    } catch (const InvalidParameter& e) {
+        if (std::string(e.what()).rfind(path + " = ", 0) == 0) throw;
+        throw InvalidParameter(path + " = " + shown(v) + ": " + e.what());
+    }
 }
 }  // namespace
 
 ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
     if (!j.is_object()) throw InvalidParameter("configuration must be a JSON object");
     for (const auto& [key, value] : j.items()) {
-        if (key == "combo") c.model = parse_combination(text_of(value, "combo", "a Table 2 name such as HSD-coulomb-JKR or an id such as 3.2.3"));
-        else if (key == "rolling") c.model.rolling = parse_law<Slot::Rolling>(text_of(value, "rolling", "none, A or C"));
+        if (key == "combo") c.model = named("combo", value, [&] {
+            return parse_combination(text_of(value, "combo", "a Table 2 name such as HSD-coulomb-JKR or an id such as 3.2.3"));
+        });
+        else if (key == "rolling") c.model.rolling = named("rolling", value, [&] {
+            return parse_law<Slot::Rolling>(text_of(value, "rolling", "none, A or C"));
+        });
         else if (key == "seed") {
-            if (!value.is_number_integer() || value.get<long long>() < 0)
-                throw InvalidParameter("seed must be a non-negative integer");
+            if (!value.is_number_unsigned())
+                throw InvalidParameter("seed = " + shown(value) + " must be a non-negative integer");
             c.seed = value.get<unsigned long>();
         } else if (key == "particle") read_fields(value, c.particle, material_fields(), key);
         else if (key == "cylinder_wall") read_fields(value, c.cylinder_wall, material_fields(), key);
@@ -198,7 +229,9 @@ ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
         else if (key == "protocol") {
             nlohmann::json rest = value;
             if (rest.is_object() && rest.contains("fill")) {
-                c.protocol.fill = parse_fill_method(text_of(rest["fill"], "protocol.fill", "pour or layers"));
+                c.protocol.fill = named("protocol.fill", rest["fill"], [&] {
+                    return parse_fill_method(text_of(rest["fill"], "protocol.fill", "pour or layers"));
+                });
                 rest.erase("fill");
             }
             read_fields(rest, c.protocol, kProtocolFields, key);
@@ -281,32 +314,26 @@ ReposeConfig resolve_law_values(ReposeConfig c) {
 }
 
 ReposeConfig load_config(const std::string& path, ReposeConfig base) {
-    std::ifstream in(path);
-    if (!in) throw InvalidParameter("cannot open configuration file '" + path + "'");
-    nlohmann::json j;
-    try {
-        in >> j;
-    } catch (const nlohmann::json::exception& e) {
-        throw InvalidParameter("configuration file '" + path + "' is not valid JSON: " + e.what());
-    }
-    return config_from_json(j, base);
+    return config_from_json(read_json_file(path), base);
 }
 
 void validate(const ReposeConfig& c) {
     check_compatible(c.model);
     validate(c.particle, "particle");
+    validate_fields(c.particle, kPlausibleParticle, "particle");
     validate(c.cylinder_wall, "cylinder_wall");
     validate(c.base_wall, "base_wall");
-    validate(c.particle_particle, "particle_particle");
+    static const ReposeConfig start;  // what a configuration file starts from
+    validate(c.particle_particle, "particle_particle", &start.particle_particle);
     for (const auto& [law, fields] : c.per_cohesion_law) {  // each law's values on top of particle_particle
         InteractionSpec s = c.particle_particle;
         read_fields(fields, s, interaction_fields(), "per_cohesion_law." + law);
         validate(s, "per_cohesion_law." + law);
     }
-    validate(c.particle_cylinder, "particle_cylinder");
-    validate(c.particle_base, "particle_base");
+    validate(c.particle_cylinder, "particle_cylinder", &start.particle_cylinder);
+    validate(c.particle_base, "particle_base", &start.particle_base);
     const Geometry& g = c.geometry;
-    validate_fields(g, kGeometryFields, "geometry");
+    validate_fields(g, kGeometryFields, "geometry", "", &start.geometry);
     const double r_min = 0.5 * g.particle_diameter * (1 - g.size_spread);  // the smallest size class
     for (const auto& [spec, who] : {std::pair{&c.particle_particle, "particle_particle"},
                                     std::pair{&c.particle_cylinder, "particle_cylinder"},
@@ -315,7 +342,7 @@ void validate(const ReposeConfig& c) {
         AddedCohesion::check(*spec, info(c.model.normal), info(c.model.cohesion), who);
     }
     const Protocol& p = c.protocol;
-    validate_fields(p, kProtocolFields, "protocol");
+    validate_fields(p, kProtocolFields, "protocol", "", &start.protocol);
     require(p.fill_height > g.particle_diameter && p.fill_height <= g.cylinder_height, "protocol.fill_height",
             p.fill_height, allowed(kProtocolFields, "fill_height"));
     require(p.pour_drop_height <= g.cylinder_height, "protocol.pour_drop_height", p.pour_drop_height,
@@ -323,9 +350,13 @@ void validate(const ReposeConfig& c) {
     const Numerics& n = c.numerics;
     require(n.benchmark_steps >= 0, "numerics.benchmark_steps", static_cast<double>(n.benchmark_steps), "[0, inf)");
     validate_fields(n, kNumericsFields, "numerics");
-    if (!(n.skin < g.particle_diameter))  // name both: the user may have written either
-        throw InvalidParameter("numerics.skin = " + format_value(n.skin) + " m must be below geometry.particle_diameter = " +
-                               format_value(g.particle_diameter) + " m (the Verlet skin is a fraction of a diameter: set both)");
+    if (!(n.skin < g.particle_diameter)) {  // name first the one the user changed (the skin if it is not the default)
+        const std::string skin = "numerics.skin = " + format_value(n.skin) + " m",
+                          diameter = "geometry.particle_diameter = " + format_value(g.particle_diameter) + " m";
+        throw InvalidParameter(n.skin == Numerics{}.skin
+                                   ? diameter + " must exceed " + skin + " (the Verlet skin is a fraction of a diameter: set both)"
+                                   : skin + " must be below " + diameter + " (the Verlet skin is a fraction of a diameter)");
+    }
     require(n.threads >= 0 && n.threads <= 256, "numerics.threads", n.threads, "[0, 256]");
 }
 

@@ -61,6 +61,31 @@ double time_step_bound(const ReposeConfig&);
 /// numerics.max_steps before it starts.
 double protocol_time_bound(const ReposeConfig&);
 
+/// What a run will cost at most, known before it starts: its time step, the protocol's simulated-time bound,
+/// the steps that allows, the particles the fill needs (0.60 of the fill volume in spheres of the mean size)
+/// and the wall time those particle-steps take at kPlannedParticleStepsPerSecond.
+struct RunPlan {
+    double dt = 0;                 ///< [s]
+    double simulated_time = 0;     ///< protocol_time_bound [s]
+    double steps = 0;              ///< simulated_time / dt
+    double particles = 0;          ///< estimated
+    double wall_time = 0;          ///< particles x steps / kPlannedParticleStepsPerSecond [s], an upper estimate
+    double step_limit = 0;         ///< numerics.max_steps (or its default)
+};
+/// Hertz-Mindlin with rolling resistance on one core of the AMD EPYC machine: 4.4 M particle-steps/s (README,
+/// Performance); the plan's wall time is an estimate at this rate, not a measurement.
+constexpr double kPlannedParticleStepsPerSecond = 4.4e6;
+/// The most particles a repose fill may need: 1e7, ~20 GB at the ~2 kB a particle measured (README, Performance).
+constexpr double kMaxParticles = 1e7;
+
+/// The plan of a validated configuration; throws InvalidParameter for a user dt above the stable bound.
+RunPlan plan_run(const ReposeConfig&);
+
+/// Throws InvalidParameter if the plan's steps exceed its step limit (the estimate in the message) or its fill
+/// needs more than kMaxParticles.
+/// The message names the field that made the run long (a protocol cap or what set the time step).
+void check_run_length(const ReposeConfig&, const RunPlan&);
+
 ReposeResult run_repose(const ReposeConfig&, const ProgressFn& progress = {});
 
 }  // namespace soildem

@@ -89,7 +89,7 @@ check "repose refuses an unknown fill method" refused "protocol.fill = 'sand' is
 check "repose refuses a pour rate of 0 by name" refused "protocol.pour_rate = 0" repose --config <(echo '{"protocol": {"pour_rate": 0}}') --out "$tmp/r.h5"
 check "no half-written repose output" test ! -e "$tmp/r.h5"
 check "collide takes every parameter row as a flag" "$soildem" collide --normal LSD --added-force-fraction 0.5 --added-adhesive-distance 1e-4 --speed 0.01 --json
-check "collide refuses an infinite parameter by name" refused "contact.tangential_stiffness_ratio = inf" collide --tangential-stiffness-ratio inf
+check "collide refuses an infinite parameter by name" refused "tangential-stiffness-ratio = inf" collide --tangential-stiffness-ratio inf
 
 echo "cli_smoke: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -96,6 +96,14 @@ TwoBodyResult run_model(const TwoBodySetup& setup) {
     const double give_up = setup.duration > 0 ? setup.duration
                            : setup.max_duration > 0 ? setup.max_duration
                                                     : 50 * t_contact + 10 * std::abs(start.s) / std::max(std::abs(vn_before), 1e-9);
+    // the bodies must have a contact time to resolve, and the run must end within 1e8 steps (a run-length
+    // guard against a creeping approach or a vanishing dt)
+    if (!(t_contact > 0 && std::isfinite(t_contact)))
+        throw InvalidParameter("young = " + format_value(a.material.young) + " Pa, density = " + format_value(a.material.density) +
+                               " kg/m^3, radius = " + format_value(a.radius) + " m: these bodies have no finite contact time (" +
+                               format_value(t_contact) + " s)");
+    require(give_up / dt <= 1e8, setup.dt > 0 ? "dt" : "speed", setup.dt > 0 ? setup.dt : std::abs(vn_before),
+            "values that end the collision within 1e8 steps (this one: " + format_value(give_up / dt) + " steps)");
     const long max_steps = static_cast<long>(std::ceil(give_up / dt));
 
     Vec3 force_a = Vec3::Zero(), torque_a = Vec3::Zero(), force_b = Vec3::Zero(), torque_b = Vec3::Zero();

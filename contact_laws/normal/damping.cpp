@@ -75,7 +75,7 @@ double HertzSpringDashpot::damping_coefficient(double eps, bool clip) {
     double lo = clip ? unclipped : 0, hi = std::max(2 * unclipped, 1.0);
     while (restitution_for(hi, clip) > eps) {
         hi *= 2;
-        require(hi < 1e6, "restitution (HSD)", eps, "(0, 1] reachable by the Hertz dashpot");
+        require(hi < 1e6, "restitution", eps, "(0, 1] reachable by the Hertz dashpot (HSD)");
     }
     const double alpha = bisect_decreasing([clip](double a) { return restitution_for(a, clip); }, eps, lo, hi, 60);
     cache.emplace(std::pair{eps, clip}, alpha);

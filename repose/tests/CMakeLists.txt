@@ -32,3 +32,12 @@ target_link_libraries(test_settle PRIVATE soildem_repose Boost::unit_test_framew
 target_compile_definitions(test_settle PRIVATE BOOST_TEST_DYN_LINK)
 add_test(NAME settle COMMAND test_settle --log_level=message --color_output=no)
 set_tests_properties(settle PROPERTIES LABELS repose TIMEOUT 60)
+
+# Fuzzed inputs through the binary: every configuration field and contact flag, whole broken files (~30 s;
+# SOILDEM_FUZZ_LONG=1 for every mutation)
+add_executable(test_input_fuzz test_input_fuzz.cpp)
+target_link_libraries(test_input_fuzz PRIVATE soildem_repose Boost::unit_test_framework)
+target_compile_definitions(test_input_fuzz PRIVATE BOOST_TEST_DYN_LINK)
+add_test(NAME input_fuzz COMMAND test_input_fuzz --log_level=message --color_output=no -- $<TARGET_FILE:soildem>)
+set_tests_properties(input_fuzz PROPERTIES LABELS repose TIMEOUT 120)
+add_dependencies(test_input_fuzz soildem)

@@ -147,17 +147,23 @@ BOOST_AUTO_TEST_CASE(bad_fill_fields_are_refused_by_name) {
     BOOST_TEST(refused({{"numerics", {{"threads", "two"}}}}, "numerics.threads = \"two\" must be an integer"));
     BOOST_TEST(refused({{"numerics", {{"progress", 3}}}}, "numerics.progress = 3 must be true or false"));
     BOOST_TEST(refused({{"protocol", {{"pour_rate", "fast"}}}}, "protocol.pour_rate = \"fast\" must be a number in (0, 10] kg/s"));
-    // the run-length guard (issue 14's examples): an absurd stiffness makes dt tiny, so the run is refused before it
-    // starts, with its step estimate; a tiny diameter is refused naming both fields of the rule it breaks
+    // issue 14's examples: an absurd stiffness is outside a solid's plausible range (Ashby's charts); a plausible
+    // but diamond-stiff particle makes dt so small that the run-length guard refuses it before it starts, naming
+    // the field and the step estimate (Hertz: t_c ~ E^(-2/5), so 1.2e12 Pa needs ~2.7x the steps of 1e11 Pa)
+    BOOST_TEST(refused({{"particle", {{"young", 1e300}}}}, "particle.young = 1e+300 is outside the allowed range [1e4, 1.2e12]"));
     ReposeConfig stiff;
-    stiff.particle.young = 1e300;
+    stiff.particle.young = 1.2e12;
     try {
         run_repose(stiff);
         BOOST_TEST(false);
     } catch (const InvalidParameter& e) {
         BOOST_TEST_MESSAGE("refused: " << e.what());
-        BOOST_TEST(std::string(e.what()).find("numerics.max_steps") != std::string::npos);
+        BOOST_TEST(std::string(e.what()).rfind("particle.young = 1200000000000.0 makes this run too long", 0) == 0u, e.what());
+        BOOST_TEST(std::string(e.what()).find("--allow-long") != std::string::npos);
     }
+    ReposeConfig allowed = stiff;
+    allowed.numerics.max_steps = 1e9;  // what --allow-long does, within reach: the plan passes the guard
+    BOOST_CHECK_NO_THROW(check_run_length(allowed, plan_run(allowed)));
     BOOST_TEST(refused({{"geometry", {{"particle_diameter", 1e-9}}}}, "geometry.particle_diameter = 1e-09"));
     // the paper's case is far inside the guard: its caps allow 7.3 s, ~370 000 steps at the Hertz step
     BOOST_TEST(protocol_time_bound(ReposeConfig()) == 5 + 2 * 0.3 + 0.12 / 0.1 + 0.5, boost::test_tools::tolerance(1e-12));
