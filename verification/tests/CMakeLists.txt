@@ -13,7 +13,8 @@ set(SOILDEM_VERIFICATION_SUITES
   mindlin
   plastic_adhesion
   jkr
-  parallel_bond)
+  parallel_bond
+  lessons)
 
 foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   add_executable(verify_${suite} test_${suite}.cpp)
@@ -24,3 +25,12 @@ foreach(suite ${SOILDEM_VERIFICATION_SUITES})
   add_test(NAME verify_${suite} COMMAND verify_${suite} --log_level=message --color_output=no)
   set_tests_properties(verify_${suite} PROPERTIES LABELS verification TIMEOUT 120)
 endforeach()
+
+# The lessons (verification/lessons/): their suite reads the lessons' Markdown, the committed study's runs and the
+# heap measurement; lesson_data writes the series of the figures no `soildem` command draws
+# (scripts/make_lesson_figures.sh).
+target_link_libraries(verify_lessons PRIVATE soildem_repose nlohmann_json::nlohmann_json)
+target_compile_definitions(verify_lessons PRIVATE SOILDEM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/verification/lessons"
+  SOILDEM_PAPER_DIR="${PROJECT_SOURCE_DIR}/paper")
+add_executable(lesson_data ../lessons/lesson_data.cpp)
+target_link_libraries(lesson_data PRIVATE soildem_verification)
