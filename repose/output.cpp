@@ -101,11 +101,27 @@ void check(hid_t id, const std::string& what) {
     if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
 }
 
+/// Creation property lists without object timestamps, so that the same run writes the same bytes (a file
+/// compared after a resume differs only in its timing fields).
+hid_t untimed(hid_t kind) {
+    static const hid_t dataset = [] {
+        const hid_t p = H5Pcreate(H5P_DATASET_CREATE);
+        H5Pset_obj_track_times(p, false);
+        return p;
+    }();
+    static const hid_t group = [] {
+        const hid_t p = H5Pcreate(H5P_GROUP_CREATE);
+        H5Pset_obj_track_times(p, false);
+        return p;
+    }();
+    return kind == H5P_DATASET_CREATE ? dataset : group;
+}
+
 void write_matrix(hid_t group, const char* name, const std::vector<double>& data, hsize_t rows, hsize_t cols) {
     const hsize_t dims[2] = {rows, cols};
     H5 space{H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose};
     check(space.id, "create a dataspace");
-    H5 set{H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
+    H5 set{H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, untimed(H5P_DATASET_CREATE), H5P_DEFAULT), H5Dclose};
     check(set.id, std::string("create dataset ") + name);
     if (rows * cols > 0 && H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
         throw std::runtime_error(std::string("HDF5: cannot write ") + name);
@@ -163,18 +179,18 @@ void write_repose_hdf5(const std::string& path, const ReposeConfig& cfg, const R
         attr_string(file.id, "results_json", result_json(r).dump(1));
         attr_string(file.id, "combination", to_string(cfg.model));
         attr_string(file.id, "soildem_version", "0.1.0");
-        H5 results{H5Gcreate2(file.id, "results", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        H5 results{H5Gcreate2(file.id, "results", H5P_DEFAULT, untimed(H5P_GROUP_CREATE), H5P_DEFAULT), H5Gclose};
         const nlohmann::json figures = result_json(r);
         for (const auto& [key, value] : figures.items())
             if (value.is_number()) attr_double(results.id, key.c_str(), value.get<double>());
             else if (value.is_boolean()) attr_double(results.id, key.c_str(), value.get<bool>() ? 1 : 0);
             else if (value.is_string()) attr_string(results.id, key.c_str(), value.get<std::string>());
-        H5 parts{H5Gcreate2(file.id, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        H5 parts{H5Gcreate2(file.id, "particles", H5P_DEFAULT, untimed(H5P_GROUP_CREATE), H5P_DEFAULT), H5Gclose};
         write_vectors(parts.id, "position", r.position);
         write_vectors(parts.id, "velocity", r.velocity);
         write_vectors(parts.id, "angular_velocity", r.angular_velocity);
         write_matrix(parts.id, "radius", r.radius, r.radius.size(), 1);
-        H5 prof{H5Gcreate2(file.id, "profile", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        H5 prof{H5Gcreate2(file.id, "profile", H5P_DEFAULT, untimed(H5P_GROUP_CREATE), H5P_DEFAULT), H5Gclose};
         write_matrix(prof.id, "r", r.heap.profile_r, r.heap.profile_r.size(), 1);
         write_matrix(prof.id, "z_top", r.heap.profile_z, r.heap.profile_z.size(), 1);
         attr_double(prof.id, "fit_intercept_m", r.heap.fit_intercept);
@@ -183,10 +199,10 @@ void write_repose_hdf5(const std::string& path, const ReposeConfig& cfg, const R
         attr_double(prof.id, "fit_r_max_m", r.heap.fit_r_max);
         write_matrix(prof.id, "z_mean", r.heap.profile_mean, r.heap.profile_mean.size(), 1);
         write_matrix(prof.id, "z_sd", r.heap.profile_sd, r.heap.profile_sd.size(), 1);
-        H5 fill{H5Gcreate2(file.id, "fill", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        H5 fill{H5Gcreate2(file.id, "fill", H5P_DEFAULT, untimed(H5P_GROUP_CREATE), H5P_DEFAULT), H5Gclose};
         write_vectors(fill.id, "position", r.fill_position);  // the settled, trimmed fill before the lift
         write_matrix(fill.id, "radius", r.fill_radius, r.fill_radius.size(), 1);
-        H5 settle{H5Gcreate2(file.id, "settle", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+        H5 settle{H5Gcreate2(file.id, "settle", H5P_DEFAULT, untimed(H5P_GROUP_CREATE), H5P_DEFAULT), H5Gclose};
         write_matrix(settle.id, "time", r.settle_time, r.settle_time.size(), 1);        // [s] from the final settle's start
         write_matrix(settle.id, "heap_height", r.settle_height, r.settle_height.size(), 1);  // H [m]
     }

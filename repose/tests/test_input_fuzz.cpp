@@ -15,23 +15,15 @@
 
 #include "contact_laws/parameters.hpp"
 #include "repose/config.hpp"
+#include "spawn.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
-
-extern char** environ;
 
 using namespace soildem;
 namespace fs = std::filesystem;
@@ -50,49 +42,10 @@ const bool kLong = std::getenv("SOILDEM_FUZZ_LONG") != nullptr;
 /// The CI sample takes every kStride-th (field, value) pair, rotating so that each field meets other values.
 const std::size_t kStride = kLong ? 1 : 3;
 
-struct Answer {
-    int code = -1;         ///< exit status, 128 + signal, or 124 after the time limit
-    std::string err;       ///< stderr
-    double seconds = 0;
-};
+using test::Answer;
 
-/// Runs soildem with `args` (stdout to /dev/null), killing it after 5 s.
-Answer run(const std::vector<std::string>& args) {
-    const fs::path err_file = kDir / "stderr.txt";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    std::vector<std::string> all{binary()};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    setenv("OMP_WAIT_POLICY", "passive", 1);  // soildem re-execs itself without it
-    pid_t pid;
-    const auto t0 = std::chrono::steady_clock::now();
-    Answer a;
-    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return a;
-    posix_spawn_file_actions_destroy(&actions);
-    int status = 0;
-    for (;;) {
-        if (waitpid(pid, &status, WNOHANG) == pid) break;
-        if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(5)) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            a.code = 124;
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (a.code != 124) a.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::ifstream in(err_file);
-    std::ostringstream s;
-    s << in.rdbuf();
-    a.err = s.str();
-    return a;
-}
+/// soildem with `args`, killed after 5 s (code 124).
+Answer run(const std::vector<std::string>& args) { return test::spawn(binary(), args, kDir / "stderr.txt"); }
 
 int lines(const std::string& s) {
     int n = 0;

@@ -27,3 +27,12 @@ target_link_libraries(test_table1_rows PRIVATE soildem_soils Boost::unit_test_fr
 target_compile_definitions(test_table1_rows PRIVATE BOOST_TEST_DYN_LINK SOILDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME soils_table1_rows COMMAND test_table1_rows --log_level=message --color_output=no)
 set_tests_properties(soils_table1_rows PROPERTIES LABELS soils TIMEOUT 60)
+
+# Kill anywhere, lose nothing: sweep and calibrate killed (SIGKILL) again and again and resumed, through the binary
+add_executable(test_kill_resume test_kill_resume.cpp)
+target_link_libraries(test_kill_resume PRIVATE nlohmann_json::nlohmann_json Boost::unit_test_framework)
+target_include_directories(test_kill_resume PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(test_kill_resume PRIVATE BOOST_TEST_DYN_LINK)
+add_dependencies(test_kill_resume soildem)
+add_test(NAME soils_kill_resume COMMAND test_kill_resume --log_level=message --color_output=no -- $<TARGET_FILE:soildem>)
+set_tests_properties(soils_kill_resume PROPERTIES LABELS soils TIMEOUT 180)

@@ -1,0 +1,136 @@
+// Kill anywhere, lose nothing: `soildem sweep` and `soildem calibrate` (through the binary, its path after `--`)
+// on a quarter-size cylinder (~20 spheres, a fraction of a second a run) are killed with SIGKILL again and again,
+// at delays that step through the run (while runs simulate, while their files are written, between runs,
+// while the summary is written), each time resumed, until one resumed process finishes. The final outputs must
+// equal an uninterrupted run's once the timing fields are removed: the same run files, each run's JSON equal
+// but for wall_time_s and particle_steps_per_s, no temporary file left; calibrate's CSV identical and its
+// Markdown identical but for the wall-time sentence. A run file cut short is detected and redone.
+#define BOOST_TEST_MODULE kill_resume
+#include <boost/test/unit_test.hpp>
+
+#include "repose/tests/spawn.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using soildem::test::spawn;
+
+namespace {
+
+std::string binary() {
+    const auto& suite = boost::unit_test::framework::master_test_suite();
+    BOOST_TEST_REQUIRE(suite.argc >= 2, "usage: test_kill_resume -- PATH/TO/soildem");
+    return suite.argv[suite.argc - 1];
+}
+
+const fs::path kDir = fs::temp_directory_path() / ("soildem_kill_" + std::to_string(getpid()));
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct Setup {
+    Setup() {
+        fs::remove_all(kDir);
+        fs::create_directories(kDir);
+        // test_sweep's tiny case: a quarter-size cylinder
+        std::ofstream(kDir / "tiny.json") << R"({"geometry": {"cylinder_diameter": 0.02, "cylinder_height": 0.015,
+            "base_diameter": 0.05}, "protocol": {"fill_height": 0.015, "settle_max_time": 0.3, "lift_max_height": 0.04}})";
+    }
+    ~Setup() { fs::remove_all(kDir); }
+};
+BOOST_GLOBAL_FIXTURE(Setup);
+
+/// Runs `args` to completion once (the reference), then into `out` again and again, killed after 0.1, 0.23,
+/// 0.36, ... s and resumed, until a process finishes; returns how many were killed.
+int kill_and_resume(std::vector<std::string> args, const std::string& out_flag_value_ref, const std::string& out) {
+    std::vector<std::string> ref = args;
+    ref.insert(ref.end(), {"--out", out_flag_value_ref});
+    const auto whole = spawn(binary(), ref, kDir / "err.txt", 120);
+    BOOST_TEST_REQUIRE(whole.code == 0, "uninterrupted run failed: " << whole.err);
+    args.insert(args.end(), {"--out", out});
+    int kills = 0;
+    for (double delay = 0.1;; delay += 0.13) {
+        const auto a = spawn(binary(), args, kDir / "err.txt", delay, false);
+        if (a.code == 0) break;
+        BOOST_TEST_REQUIRE(a.code == 128 + 9, "a resumed run failed: exit " << a.code << ": " << a.err);
+        ++kills;
+        BOOST_TEST_REQUIRE(delay < 4 * whole.seconds + 5, "never finished");
+    }
+    BOOST_TEST_MESSAGE(args[0] << ": uninterrupted " << whole.seconds << " s; killed " << kills << " times before a resume finished");
+    return kills;
+}
+
+nlohmann::json without_timing(nlohmann::json j) {
+    if (j.contains("results")) {
+        j["results"].erase("wall_time_s");
+        j["results"].erase("particle_steps_per_s");
+    }
+    return j;
+}
+
+std::set<std::string> names(const fs::path& dir) {
+    std::set<std::string> n;
+    for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename().string());
+    return n;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(sweep_killed_anywhere_resumes_to_the_same_runs) {
+    const std::vector<std::string> args{"sweep", "--config", (kDir / "tiny.json").string(), "--combos", "1.2.2,3.2.3",
+                                        "--seeds", "3", "--jobs", "2", "--resume", "--quiet"};
+    const fs::path a = kDir / "sweep_whole", b = kDir / "sweep_killed";
+    const int kills = kill_and_resume(args, a.string(), b.string());
+    BOOST_TEST(kills >= 3);  // the delays cut into the work several times
+    BOOST_TEST((names(a / "runs") == names(b / "runs")));
+    for (const auto& n : names(b / "runs")) BOOST_TEST(n.find(".tmp") == std::string::npos, n);
+    int compared = 0;
+    for (const auto& n : names(a / "runs")) {
+        if (fs::path(n).extension() != ".json") continue;
+        const auto ja = nlohmann::json::parse(slurp(a / "runs" / n)), jb = nlohmann::json::parse(slurp(b / "runs" / n));
+        BOOST_CHECK_MESSAGE(without_timing(ja) == without_timing(jb), n << " differs beyond its timing fields");
+        ++compared;
+    }
+    BOOST_TEST(compared == 6);
+    // a run file cut short (a disk that filled up, a copy interrupted) is detected and redone, the others kept
+    fs::path victim;
+    for (const auto& n : names(b / "runs"))
+        if (victim.empty() && n.find("seed2.json") != std::string::npos) victim = b / "runs" / n;
+    BOOST_TEST_REQUIRE(!victim.empty());
+    const std::string text = slurp(victim);
+    std::ofstream(victim, std::ios::trunc) << text.substr(0, text.size() / 2);
+    std::map<std::string, fs::file_time_type> before;  // the other runs' files must be kept, not redone
+    for (const auto& n : names(b / "runs"))
+        if (fs::path(n).stem() != victim.stem()) before[n] = fs::last_write_time(b / "runs" / n);
+    std::vector<std::string> again = args;
+    again.insert(again.end(), {"--out", b.string()});
+    const auto r = spawn(binary(), again, kDir / "err.txt", 60);
+    BOOST_TEST(r.code == 0);
+    for (const auto& [n, t] : before) BOOST_CHECK_MESSAGE(fs::last_write_time(b / "runs" / n) == t, n << " was redone");
+    BOOST_TEST(without_timing(nlohmann::json::parse(slurp(victim))) ==
+               without_timing(nlohmann::json::parse(slurp(a / "runs" / victim.filename()))));
+}
+
+BOOST_AUTO_TEST_CASE(calibration_killed_anywhere_resumes_to_the_same_map) {
+    const std::vector<std::string> args{"calibrate", "--config", (kDir / "tiny.json").string(), "--combos", "1.2.2",
+                                        "--jobs", "2"};
+    const fs::path a = kDir / "calib_whole", b = kDir / "calib_killed";
+    const int kills = kill_and_resume(args, a.string(), b.string());
+    BOOST_TEST(kills >= 2);
+    BOOST_TEST(slurp(a / "calibration.csv") == slurp(b / "calibration.csv"));
+    const std::regex wall("wall time [0-9.]+ s");
+    BOOST_TEST(std::regex_replace(slurp(a / "calibration.md"), wall, "") == std::regex_replace(slurp(b / "calibration.md"), wall, ""));
+    for (const auto& n : names(b)) BOOST_TEST(n.find(".tmp") == std::string::npos, n);
+}
