@@ -6,6 +6,7 @@
 #include "common.hpp"
 
 #include "soils/src/calibrate.hpp"
+#include "soils/src/recommend.hpp"
 #include "soils/src/report.hpp"
 #include "soils/src/sweep.hpp"
 
@@ -33,6 +34,7 @@ struct ReportOptions {
     std::string sweep = "sweep", out = "paper", measured = kData + "table4_measured.csv",
                 paper = kData + "table5_paper_angles.csv", paper6 = kData + "table6_paper_recommendation.csv",
                 scenario = "(not given)";
+    bool recommendations_only = false;
 };
 
 /// The sweep's provenance (OUT/sweep.json: the command that ran it and its wall time), when it was recorded.
@@ -56,6 +58,11 @@ std::vector<CombinationAngles> report(const ReportOptions& o, const std::string&
                          std::to_string(j.value("runs_kept_from_before", 0)) + " kept from an earlier call with the same parameters";
     }
     auto angles = collect(runs);
+    if (o.recommendations_only) {  // from the run summaries alone (no HDF5 needed): a committed study's folder
+        write_recommendations(o.out, recommend(angles, read_measured(o.measured)), o.scenario);
+        std::fprintf(stderr, "report: %zu runs -> %s/RECOMMENDATIONS.md\n", runs.size(), o.out.c_str());
+        return angles;
+    }
     write_report(o.out, angles, read_measured(o.measured), read_paper_table5(o.paper),
                  {o.scenario, made_by, wall, provenance, o.sweep + "/runs", read_paper_table6(o.paper6)});
     std::fprintf(stderr, "report: %zu runs -> %s/REPORT.md\n", runs.size(), o.out.c_str());
@@ -79,6 +86,8 @@ void add_report_command(CLI::App& app) {
     cmd->add_option("--paper", o->paper, "the paper's Table 5")->capture_default_str();
     cmd->add_option("--paper-table6", o->paper6, "the paper's Table 6")->capture_default_str();
     cmd->add_option("--scenario", o->scenario, "a name for the scenario, printed in the report");
+    cmd->add_flag("--recommendations-only", o->recommendations_only,
+                  "write only RECOMMENDATIONS.md, recommendations.csv and .json (match probabilities per measured cell)");
     cmd->callback([o] { report(*o, "soildem report --sweep " + o->sweep + " --out " + o->out, 0); });
 
     auto r = std::make_shared<ReproduceOptions>();

@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include "recommend.hpp"
+
 #include "contact_laws/registry.hpp"
 #include "repose/config.hpp"
 #include "repose/output.hpp"
@@ -542,6 +544,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
         }
     hm << "plot '" << (fig / "accuracy.dat.tmp").string() << "' using 2:1:3 with image notitle\n";
     plot(fig / "accuracy", hm.str());
+    write_recommendations(dir, recommend(all, cells), info.scenario);  // RECOMMENDATIONS.md, .csv, .json
 }
 
 }  // namespace soildem

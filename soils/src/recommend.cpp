@@ -1,0 +1,116 @@
+#include "recommend.hpp"
+
+#include "repose/output.hpp"  // write_file_atomically
+
+#include <gsl/gsl_cdf.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace soildem {
+
+double match_probability(const SeedStatistics& s, double lo, double hi) {
+    if (s.n < 2) return std::nan("");
+    if (s.stddev == 0) return s.mean >= lo && s.mean <= hi ? 1.0 : 0.0;
+    const double q = s.stddev * std::sqrt(1 + 1.0 / static_cast<double>(s.n));
+    const double nu = static_cast<double>(s.n - 1);
+    return gsl_cdf_tdist_P((hi - s.mean) / q, nu) - gsl_cdf_tdist_P((lo - s.mean) / q, nu);
+}
+
+std::vector<CellRecommendation> recommend(const std::vector<CombinationAngles>& all, const std::vector<MeasuredCell>& cells) {
+    std::vector<CellRecommendation> out;
+    for (const MeasuredCell& cell : cells) {
+        CellRecommendation r{cell, {}, {}};
+        for (const CombinationAngles& c : all) {
+            if (!c.all_heaps()) {
+                r.excluded.push_back(c.id + " (not a heap in " + std::to_string(c.collapsed_not + c.unknown) + " of " +
+                                     std::to_string(c.height.n) + " seeds)");
+                continue;
+            }
+            if (c.height.n < 2) {
+                r.excluded.push_back(c.id + " (fewer than 2 seeds)");
+                continue;
+            }
+            r.ranked.push_back({c.id, c.combination, match_probability(c.height, cell.angle_min_deg, cell.angle_max_deg),
+                                c.height.mean, c.height.stddev, c.height.n});
+        }
+        std::stable_sort(r.ranked.begin(), r.ranked.end(),
+                         [](const RankedCombination& a, const RankedCombination& b) { return a.probability > b.probability; });
+        out.push_back(r);
+    }
+    return out;
+}
+
+namespace {
+std::string fixed(double x, int digits) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    return buf;
+}
+constexpr double kTie = 0.05;  // probabilities within this of the best are reported as tied with it
+}  // namespace
+
+void write_recommendations(const std::string& dir, const std::vector<CellRecommendation>& recs, const std::string& scenario) {
+    const Geometry g;  // the paper's: a heap as tall as the cylinder's fill at most, arctan(2 H / D) = 42.7 deg
+    const double reach = std::atan(2 * g.cylinder_height / g.base_diameter) * 180 / M_PI;
+    std::ostringstream md, csv;
+    nlohmann::json j = nlohmann::json::array();
+    md << "# Which combination for which soil: match probabilities\n\n"
+       << "Scenario " << scenario << ". For each measured cell of Table 4 and each combination, P is the probability "
+          "that one more run (a new seed) gives a height-method angle inside the cell's measured range, from the seeds' "
+          "Student-t predictive distribution (n seeds, mean m, sd s: t with n − 1 degrees of freedom, location m, scale "
+          "s √(1 + 1/n)), the measured range taken as exact. Combinations with a column among their seeds are excluded "
+          "(listed). The best three per cell are shown; a P within " << fixed(kTie, 2) << " of the best is marked "
+          "= (tied with it); a cell where every P is below that says so, and a cell above the test's largest angle "
+          "arctan(2 · 60 mm / 130 mm) = " << fixed(reach, 1) << "° is out of reach. Ranges 0.6–2.6° wide against seed sds of 1–2° make most probabilities small: read them "
+          "as a ranking with its uncertainty, not as a verdict.\n\n"
+       << "| soil | moisture % | measured range (deg) | best | second | third | combinations with P ≥ 0.2, of those that made heaps | excluded (columns) |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
+    csv << "soil,moisture_band,angle_min_deg,angle_max_deg,id,combination,seeds,mean_deg,sd_deg,probability,rank\n";
+    for (const auto& r : recs) {
+        md << "| " << r.cell.soil << " | " << r.cell.moisture_band << " | " << fixed(r.cell.angle_min_deg, 1) << "–"
+           << fixed(r.cell.angle_max_deg, 1) << " |";
+        const double best = r.ranked.empty() ? 0 : r.ranked.front().probability;
+        const bool out_of_reach = r.cell.angle_min_deg > reach;
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (out_of_reach || best < kTie) {
+                md << (k == 0 ? (out_of_reach ? " out of reach (above " + fixed(reach, 1) + "°) |" : " none: every P < " + fixed(kTie, 2) + " |") : " – |");
+            } else if (k < r.ranked.size()) {
+                const auto& c = r.ranked[k];
+                md << " " << c.id << " " << fixed(c.probability, 2) << (k > 0 && best - c.probability <= kTie ? " =" : "") << " |";
+            } else {
+                md << " – |";
+            }
+        }
+        int plausible = 0;
+        for (const auto& c : r.ranked) plausible += c.probability >= 0.2;
+        md << " " << plausible << " of " << r.ranked.size() << " | " << r.excluded.size() << " |\n";
+        nlohmann::json cell = {{"soil", r.cell.soil}, {"moisture_band", r.cell.moisture_band},
+                               {"angle_min_deg", r.cell.angle_min_deg}, {"angle_max_deg", r.cell.angle_max_deg},
+                               {"excluded", r.excluded}, {"ranked", nlohmann::json::array()}};
+        for (std::size_t k = 0; k < r.ranked.size(); ++k) {
+            const auto& c = r.ranked[k];
+            csv << r.cell.soil << "," << r.cell.moisture_band << "," << r.cell.angle_min_deg << "," << r.cell.angle_max_deg
+                << "," << c.id << "," << c.combination << "," << c.seeds << "," << c.mean << "," << c.sd << ","
+                << c.probability << "," << k + 1 << "\n";
+            cell["ranked"].push_back({{"id", c.id}, {"combination", c.combination}, {"probability", c.probability},
+                                      {"mean_deg", c.mean}, {"sd_deg", c.sd}, {"seeds", c.seeds}});
+        }
+        j.push_back(cell);
+    }
+    if (!recs.empty() && !recs.front().excluded.empty()) {
+        md << "\nExcluded in every cell (columns are censored values, not angles):";
+        for (const auto& e : recs.front().excluded) md << " " << e << ";";
+        md << "\n";
+    }
+    md << "\nNot yet in these probabilities: runs that ended unsettled (the final settle at its cap) are counted as "
+          "heaps; the apex and flank angles as a sensitivity; the sensitivity to the open choices (issue 10).\n";
+    write_file_atomically(dir + "/RECOMMENDATIONS.md", md.str());
+    write_file_atomically(dir + "/recommendations.csv", csv.str());
+    write_file_atomically(dir + "/recommendations.json", j.dump(1) + "\n");
+}
+
+}  // namespace soildem
