@@ -35,7 +35,7 @@ std::vector<CellRecommendation> recommend(const std::vector<CombinationAngles>& 
                 continue;
             }
             r.ranked.push_back({c.id, c.combination, match_probability(c.height, cell.angle_min_deg, cell.angle_max_deg),
-                                c.height.mean, c.height.stddev, c.height.n});
+                                c.height.mean, c.height.stddev, c.height.n, c.unsettled});
         }
         std::stable_sort(r.ranked.begin(), r.ranked.end(),
                          [](const RankedCombination& a, const RankedCombination& b) { return a.probability > b.probability; });
@@ -69,7 +69,7 @@ void write_recommendations(const std::string& dir, const std::vector<CellRecomme
           "as a ranking with its uncertainty, not as a verdict.\n\n"
        << "| soil | moisture % | measured range (deg) | best | second | third | combinations with P ≥ 0.2, of those that made heaps | excluded (columns) |\n"
        << "|---|---|---|---|---|---|---|---|\n";
-    csv << "soil,moisture_band,angle_min_deg,angle_max_deg,id,combination,seeds,mean_deg,sd_deg,probability,rank\n";
+    csv << "soil,moisture_band,angle_min_deg,angle_max_deg,id,combination,seeds,unsettled_seeds,mean_deg,sd_deg,probability,rank\n";
     for (const auto& r : recs) {
         md << "| " << r.cell.soil << " | " << r.cell.moisture_band << " | " << fixed(r.cell.angle_min_deg, 1) << "–"
            << fixed(r.cell.angle_max_deg, 1) << " |";
@@ -80,7 +80,8 @@ void write_recommendations(const std::string& dir, const std::vector<CellRecomme
                 md << (k == 0 ? (out_of_reach ? " out of reach (above " + fixed(reach, 1) + "°) |" : " none: every P < " + fixed(kTie, 2) + " |") : " – |");
             } else if (k < r.ranked.size()) {
                 const auto& c = r.ranked[k];
-                md << " " << c.id << " " << fixed(c.probability, 2) << (k > 0 && best - c.probability <= kTie ? " =" : "") << " |";
+                md << " " << c.id << " " << fixed(c.probability, 2) << (k > 0 && best - c.probability <= kTie ? " =" : "")
+                   << (c.unsettled ? " †" + std::to_string(c.unsettled) + "/" + std::to_string(c.seeds) : "") << " |";
             } else {
                 md << " – |";
             }
@@ -94,10 +95,11 @@ void write_recommendations(const std::string& dir, const std::vector<CellRecomme
         for (std::size_t k = 0; k < r.ranked.size(); ++k) {
             const auto& c = r.ranked[k];
             csv << r.cell.soil << "," << r.cell.moisture_band << "," << r.cell.angle_min_deg << "," << r.cell.angle_max_deg
-                << "," << c.id << "," << c.combination << "," << c.seeds << "," << c.mean << "," << c.sd << ","
+                << "," << c.id << "," << c.combination << "," << c.seeds << "," << c.unsettled << "," << c.mean << "," << c.sd << ","
                 << c.probability << "," << k + 1 << "\n";
             cell["ranked"].push_back({{"id", c.id}, {"combination", c.combination}, {"probability", c.probability},
-                                      {"mean_deg", c.mean}, {"sd_deg", c.sd}, {"seeds", c.seeds}});
+                                      {"mean_deg", c.mean}, {"sd_deg", c.sd}, {"seeds", c.seeds},
+                                      {"unsettled_seeds", c.unsettled}});
         }
         j.push_back(cell);
     }
@@ -106,8 +108,15 @@ void write_recommendations(const std::string& dir, const std::vector<CellRecomme
         for (const auto& e : recs.front().excluded) md << " " << e << ";";
         md << "\n";
     }
-    md << "\nNot yet in these probabilities: runs that ended unsettled (the final settle at its cap) are counted as "
-          "heaps; the apex and flank angles as a sensitivity; the sensitivity to the open choices (issue 10).\n";
+    int unsettled = 0, seeds = 0;
+    if (!recs.empty())
+        for (const auto& c : recs.front().ranked) {
+            unsettled += c.unsettled;
+            seeds += static_cast<int>(c.seeds);
+        }
+    md << "\n† k/n: k of the n seeds ended their final settle at its cap, the heap still moving (" << unsettled << " of the "
+       << seeds << " heap-making seeds here); they are counted, with their angle at the cap, and marked. Not yet in these "
+          "probabilities: the apex and flank angles as a sensitivity, and the sensitivity to the open choices (issue 10).\n";
     write_file_atomically(dir + "/RECOMMENDATIONS.md", md.str());
     write_file_atomically(dir + "/recommendations.csv", csv.str());
     write_file_atomically(dir + "/recommendations.json", j.dump(1) + "\n");

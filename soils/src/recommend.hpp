@@ -27,6 +27,7 @@ struct RankedCombination {
     double probability = 0;
     double mean = 0, sd = 0;
     std::size_t seeds = 0;
+    int unsettled = 0;  ///< of those seeds, the ones whose final settle ended at its cap (their heap still moving)
 };
 
 struct CellRecommendation {

@@ -105,6 +105,7 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
                 c.standing += state == "standing_column";
                 c.unknown += state == "unknown";
                 c.collapsed_not += state == "sagged_column" || state == "standing_column";
+                c.unsettled += !res.value("final_settled", true);
                 if (res.contains("fill_solid_fraction")) {
                     phi.push_back(res["fill_solid_fraction"].get<double>());
                     q6.push_back(res["fill_order_q6"].get<double>());

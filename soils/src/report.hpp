@@ -41,6 +41,7 @@ struct CombinationAngles {
     int collapsed_not = 0;       ///< seeds whose fill did not become a heap (sagged + standing)
     int sagged = 0, standing = 0;  ///< seeds by heap_state (runs without it: standing when not collapsed)
     int unknown = 0;               ///< runs made before heap_state was recorded that collapsed: heap or sagged column
+    int unsettled = 0;             ///< seeds whose final settle ended at its cap (final_settled false)
     /// Every seed made a heap (known to): only then can the combination agree with a measured soil.
     bool all_heaps() const { return collapsed_not == 0 && unknown == 0 && height.n > 0; }
     SeedStatistics fill_solid_fraction, fill_order_q6, fill_particles;  ///< the poured fill (runs that have it)
