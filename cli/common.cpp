@@ -253,7 +253,6 @@ ContactSetup ContactOptions::resolve() {
         }
     }
     if (kinematics_ == Kinematics::Collision) {
-        require(std::isfinite(speed_), "speed", speed_, "finite m/s");
         if (given("angle")) {
             require(angle_ >= 0 && angle_ < 90, "angle", angle_, "[0, 90) degrees from the normal");
             require(speed_ > 0, "speed", speed_, "(0, inf) m/s (|V| with --angle)");

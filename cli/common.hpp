@@ -76,10 +76,11 @@ public:
             const char* wanted = nullptr;
             if constexpr (std::is_same_v<T, bool>) wanted = j.is_boolean() ? nullptr : "true or false";
             else if constexpr (std::is_integral_v<T>) {
-                const bool fits = j.is_number_unsigned()
-                                      ? j.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<T>::max())
-                                      : j.is_number_integer() && j.get<long long>() >= static_cast<long long>(std::numeric_limits<T>::min()) &&
-                                            j.get<long long>() <= static_cast<long long>(std::numeric_limits<T>::max());
+                bool fits = false;  // nlohmann stores a non-negative integer as unsigned, a negative one as signed
+                if (j.is_number_unsigned())
+                    fits = j.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<T>::max());
+                else if (j.is_number_integer())
+                    fits = std::is_signed_v<T> && j.get<long long>() >= static_cast<long long>(std::numeric_limits<T>::min());
                 wanted = fits ? nullptr : std::is_signed_v<T> ? "an integer of its type's range" : "a non-negative integer";
             }
             else if constexpr (std::is_floating_point_v<T>) wanted = j.is_number() ? nullptr : "a number";

@@ -47,6 +47,13 @@ ProgressFn progress_printer(bool quiet) {
     };
 }
 
+/// "key   value" lines of a JSON object, numbers to the digits that round-trip (format_number).
+void print_figures(const json& j, int width) {
+    for (const auto& [key, value] : j.items())
+        std::printf("%-*s %s\n", width, key.c_str(),
+                    value.is_number_float() ? format_number(value.get<double>()).c_str() : value.dump().c_str());
+}
+
 void run(const ReposeOptions& o) {
     ReposeConfig cfg;
     if (!o.config.empty()) cfg = load_config(o.config);
@@ -73,10 +80,7 @@ void run(const ReposeOptions& o) {
                         {"wall_time_bound_s", p.wall_time}, {"wall_time_rate_particle_steps_per_s", kPlannedParticleStepsPerSecond},
                         {"step_limit", p.step_limit}, {"within_limit", p.steps <= p.step_limit}};
         if (o.json) print_json(j);
-        else
-            for (const auto& [key, value] : j.items())
-                std::printf("%-36s %s\n", key.c_str(),
-                            value.is_number_float() ? format_number(value.get<double>()).c_str() : value.dump().c_str());
+        else print_figures(j, 36);
         check_run_length(cfg, p);
         return;
     }
@@ -97,8 +101,7 @@ void run(const ReposeOptions& o) {
     if (cfg.numerics.benchmark_steps > 0) {  // the benchmark case has no heap to store
         json j = result_json(r);
         if (o.json) print_json(j);
-        else
-            for (const auto& [key, value] : j.items()) std::printf("%-30s %s\n", key.c_str(), value.dump().c_str());
+        else print_figures(j, 30);
         return;
     }
     write_repose_hdf5(o.out, cfg, r);
@@ -116,10 +119,7 @@ void run(const ReposeOptions& o) {
     std::cout << "combination            " << to_string(cfg.model)
               << (id.empty() ? std::string(" (in neither of the seed's tables)")
                   : paper_id(cfg.model).empty() ? " (id " + id + ", Table 1, not in Table 2)" : " (paper id " + id + ")") << "\n";
-    for (const auto& [key, value] : figures.items()) {
-        std::string v = value.is_number_float() ? format_number(value.get<double>()) : value.dump();
-        std::printf("%-22s %s\n", key.c_str(), v.c_str());
-    }
+    print_figures(figures, 22);
     std::cout << "results                " << o.out << " (+ .xdmf)" << (drew ? ", " + png : std::string()) << "\n";
 }
 

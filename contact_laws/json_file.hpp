@@ -55,7 +55,8 @@ inline nlohmann::json read_json_file(const std::string& path, const std::string&
     // nlohmann's message after its "[json.exception...] " tag, with any byte outside ASCII shown as '?' (the
     // message quotes what it read, which may be the ill-formed UTF-8 itself)
     const auto plain = [](const std::string& message) {
-        std::string out = message.substr(message.find(']') == std::string::npos ? 0 : message.find(']') + 2);
+        const auto tag_end = message.find("] ");
+        std::string out = tag_end == std::string::npos ? message : message.substr(tag_end + 2);
         for (char& ch : out)
             if (static_cast<unsigned char>(ch) >= 0x80 || static_cast<unsigned char>(ch) < 0x20) ch = '?';
         return out;

@@ -129,14 +129,15 @@ inline PairGeometry sphere_wall(double r, double m) {
     return g;
 }
 
-/// Error for a parameter outside its allowed range; the message names the field, value and range.
-/// "who.name" (a configuration file's dotted path), or for who = "" the flag "name-with-dashes".
+/// A field as the user wrote it: "who.name" (a configuration file's dotted path), or for who = "" the
+/// command-line flag "name-with-dashes".
 inline std::string field_label(const std::string& who, std::string name) {
     if (!who.empty()) return who + "." + name;
     for (char& c : name) c = c == '_' ? '-' : c;
     return name;
 }
 
+/// Error for a parameter outside its allowed range; the message names the field, value and range.
 struct InvalidParameter : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };

@@ -3,6 +3,7 @@
 #include "contact_laws/json_file.hpp"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace soildem {
@@ -184,7 +185,8 @@ bool flag_of(const nlohmann::json& v, const std::string& path) {
     return v.get<bool>();
 }
 long integer_of(const nlohmann::json& v, const std::string& path, const char* allowed) {
-    if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<unsigned long long>() > 1ULL << 62))
+    if (!v.is_number_integer() ||
+        (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long>::max())))
         throw InvalidParameter(path + " = " + shown(v) + " must be an integer in " + allowed);
     return v.get<long>();
 }

@@ -74,8 +74,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
                                                                      // tests run this often
     res.critical_dt = time_step_bound(cfg);
     const double r_cyl = 0.5 * g.cylinder_diameter;
-    const double fill_volume = M_PI * r_cyl * r_cyl * pr.fill_height;
-    const double estimate = 0.60 * fill_volume / (M_PI * d_mean * d_mean * d_mean / 6);
+    const double estimate = estimated_fill_particles(cfg);
     // Particle pool: created dead, brought in layer by layer (the sizes are drawn here, from the seed).
     const double d_max = *std::max_element(sizes.begin(), sizes.end());
     const auto layer = detail::insertion_layer(g, d_max);

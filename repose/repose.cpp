@@ -35,11 +35,9 @@ RunPlan plan_run(const ReposeConfig& cfg) {
                 "(0, " + format_value(bound) + "] s: at least 10 steps per shortest contact (stable bound)");
         p.dt = cfg.numerics.dt;
     }
-    const Geometry& g = cfg.geometry;
-    const double d = g.particle_diameter, r_cyl = 0.5 * g.cylinder_diameter;
     p.simulated_time = protocol_time_bound(cfg);
     p.steps = p.simulated_time / p.dt;
-    p.particles = 0.60 * M_PI * r_cyl * r_cyl * cfg.protocol.fill_height / (M_PI * d * d * d / 6);
+    p.particles = estimated_fill_particles(cfg);
     p.wall_time = p.particles * p.steps / kPlannedParticleStepsPerSecond;
     p.step_limit = cfg.numerics.max_steps > 0 ? cfg.numerics.max_steps : kDefaultMaxSteps;
     return p;

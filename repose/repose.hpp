@@ -61,6 +61,14 @@ double time_step_bound(const ReposeConfig&);
 /// numerics.max_steps before it starts.
 double protocol_time_bound(const ReposeConfig&);
 
+/// The particles the fill needs: 0.60 of the cylinder's volume up to fill_height in spheres of particle_diameter
+/// (the fill's pool is this times fill_overfill; the run plan's particle count).
+inline double estimated_fill_particles(const ReposeConfig& c) {
+    const double d = c.geometry.particle_diameter, r_cyl = 0.5 * c.geometry.cylinder_diameter;
+    const double fill_volume = M_PI * r_cyl * r_cyl * c.protocol.fill_height;
+    return 0.60 * fill_volume / (M_PI * d * d * d / 6);
+}
+
 /// What a run will cost at most, known before it starts: its time step, the protocol's simulated-time bound,
 /// the steps that allows, the particles the fill needs (0.60 of the fill volume in spheres of the mean size)
 /// and the wall time those particle-steps take at kPlannedParticleStepsPerSecond.

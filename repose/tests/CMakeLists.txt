@@ -1,43 +1,20 @@
 # Repose engine tests on a reduced case (cylinder 25 x 30 mm on a 65 mm base, ~120 spheres of 5 mm).
-add_executable(test_repose test_repose.cpp)
-target_link_libraries(test_repose PRIVATE soildem_repose Boost::unit_test_framework)
-target_compile_definitions(test_repose PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME repose COMMAND test_repose --log_level=message --color_output=no)
-set_tests_properties(repose PROPERTIES LABELS repose TIMEOUT 600)
+soildem_boost_test(TARGET test_repose NAME repose SOURCE test_repose.cpp LIBS soildem_repose LABEL repose TIMEOUT 600)
 
 # Heap and packing measurements on constructed packings (a few seconds)
-add_executable(test_measure test_measure.cpp)
-target_link_libraries(test_measure PRIVATE soildem_repose Boost::unit_test_framework)
-target_compile_definitions(test_measure PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME measure COMMAND test_measure --log_level=message --color_output=no)
-set_tests_properties(measure PROPERTIES LABELS repose TIMEOUT 60)
+soildem_boost_test(TARGET test_measure NAME measure SOURCE test_measure.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)
 
 # The poured fill and the heap state on real runs (about 25 s)
-add_executable(test_fill test_fill.cpp)
-target_link_libraries(test_fill PRIVATE soildem_repose Boost::unit_test_framework)
-target_compile_definitions(test_fill PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME fill COMMAND test_fill --log_level=message --color_output=no)
-set_tests_properties(fill PROPERTIES LABELS repose TIMEOUT 180)
+soildem_boost_test(TARGET test_fill NAME fill SOURCE test_fill.cpp LIBS soildem_repose LABEL repose TIMEOUT 180)
 
 # The HLS time step and the Walton-Braun loop at it (a second)
-add_executable(test_time_step test_time_step.cpp)
-target_link_libraries(test_time_step PRIVATE soildem_repose soildem_verification Boost::unit_test_framework)
-target_compile_definitions(test_time_step PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME time_step COMMAND test_time_step --log_level=message --color_output=no)
-set_tests_properties(time_step PROPERTIES LABELS repose TIMEOUT 60)
+soildem_boost_test(TARGET test_time_step NAME time_step SOURCE test_time_step.cpp
+                   LIBS soildem_repose soildem_verification LABEL repose TIMEOUT 60)
 
 # When the final settle stops (a few seconds)
-add_executable(test_settle test_settle.cpp)
-target_link_libraries(test_settle PRIVATE soildem_repose Boost::unit_test_framework)
-target_compile_definitions(test_settle PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME settle COMMAND test_settle --log_level=message --color_output=no)
-set_tests_properties(settle PROPERTIES LABELS repose TIMEOUT 60)
+soildem_boost_test(TARGET test_settle NAME settle SOURCE test_settle.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)
 
-# Fuzzed inputs through the binary: every configuration field and contact flag, whole broken files (~30 s;
+# Fuzzed inputs through the binary: every configuration field and contact flag, whole broken files (~25 s;
 # SOILDEM_FUZZ_LONG=1 for every mutation)
-add_executable(test_input_fuzz test_input_fuzz.cpp)
-target_link_libraries(test_input_fuzz PRIVATE soildem_repose Boost::unit_test_framework)
-target_compile_definitions(test_input_fuzz PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME input_fuzz COMMAND test_input_fuzz --log_level=message --color_output=no -- $<TARGET_FILE:soildem>)
-set_tests_properties(input_fuzz PROPERTIES LABELS repose TIMEOUT 120)
-add_dependencies(test_input_fuzz soildem)
+soildem_boost_test(TARGET test_input_fuzz NAME input_fuzz SOURCE test_input_fuzz.cpp LIBS soildem_repose
+                   LABEL repose TIMEOUT 120 BINARY)

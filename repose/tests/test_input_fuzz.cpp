@@ -96,11 +96,15 @@ BOOST_AUTO_TEST_CASE(every_configuration_field) {
     double slowest = 0;
     const fs::path file = kDir / "config.json";
     for (const auto& [section, body] : written.items()) {
-        std::vector<std::pair<std::string, std::string>> keys;  // (JSON prefix, dotted path)
+        struct Key {
+            std::string json, dotted;
+            nlohmann::json written;  // the value the configuration writes there: its type is the field's
+        };
+        std::vector<Key> keys;
         if (body.is_object())
-            for (const auto& [key, v] : body.items()) keys.push_back({section + "\": {\"" + key, section + "." + key});
-        else keys.push_back({section, section});
-        for (const auto& [json_key, dotted] : keys) {
+            for (const auto& [key, v] : body.items()) keys.push_back({section + "\": {\"" + key, section + "." + key, v});
+        else keys.push_back({section, section, body});
+        for (const auto& [json_key, dotted, written_value] : keys) {
             ++n_fields;
             for (std::size_t i = 0; i < kValues.size(); ++i) {
                 if ((i + n_fields) % kStride) continue;
@@ -111,6 +115,12 @@ BOOST_AUTO_TEST_CASE(every_configuration_field) {
                 const bool syntax = kValues[i] == "NaN" || kValues[i] == "Infinity" || kValues[i].find("e999") != std::string::npos ||
                                     kValues[i].find('\xff') != std::string::npos;
                 expect_clean(a, syntax ? "configuration file '" : dotted + " = ", dotted + " = " + kValues[i]);
+                // a value of another JSON type than the field's can never be valid: it must be refused, not taken
+                const nlohmann::json given = nlohmann::json::parse(kValues[i], nullptr, false);
+                const bool same_type = !given.is_discarded() && (given.is_number() == written_value.is_number()) &&
+                                       given.is_boolean() == written_value.is_boolean() &&
+                                       given.is_string() == written_value.is_string();
+                if (!same_type) BOOST_CHECK_MESSAGE(a.code == 2, dotted + " = " + kValues[i] + " (a wrong type) was accepted");
                 expect_nothing_written(dotted);
                 ++cases;
                 accepted += a.code == 0;
@@ -142,6 +152,7 @@ BOOST_AUTO_TEST_CASE(every_contact_flag_of_collide) {
             // a valid value whose collision goes unstable (16 Pa spheres at 0.5 m/s) ends with a one-line diagnosis
             const bool diagnosed = a.code == 1 && lines(a.err) == 1 && a.err.find("went unstable") != std::string::npos;
             if (!diagnosed) expect_clean(a, cli11 ? "--" + flag : flag + " = ", "--" + flag + " " + values[i]);
+            if (values[i] == "text") BOOST_CHECK_MESSAGE(a.code == 2, "--" + flag + " text was accepted");
             ++cases;
             accepted += a.code == 0;
         }

@@ -1,44 +1,14 @@
-add_executable(test_matching test_matching.cpp)
-target_link_libraries(test_matching PRIVATE soildem_soils Boost::unit_test_framework)
-target_compile_definitions(test_matching PRIVATE BOOST_TEST_DYN_LINK SOILDEM_SOILS_DIR="${CMAKE_SOURCE_DIR}/soils")
-add_test(NAME soils_matching COMMAND test_matching --log_level=message --color_output=no)
-set_tests_properties(soils_matching PROPERTIES LABELS soils TIMEOUT 60)
-
-add_executable(test_sweep test_sweep.cpp)
-target_link_libraries(test_sweep PRIVATE soildem_soils Boost::unit_test_framework)
-target_compile_definitions(test_sweep PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME soils_sweep COMMAND test_sweep --log_level=message --color_output=no)
-set_tests_properties(soils_sweep PROPERTIES LABELS soils TIMEOUT 300)
-
-add_executable(test_diagnose test_diagnose.cpp)
-target_link_libraries(test_diagnose PRIVATE soildem_soils Boost::unit_test_framework)
-target_compile_definitions(test_diagnose PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME soils_diagnose COMMAND test_diagnose --log_level=message --color_output=no)
-set_tests_properties(soils_diagnose PROPERTIES LABELS soils TIMEOUT 900)
-
-add_executable(test_compare test_compare.cpp)
-target_link_libraries(test_compare PRIVATE soildem_soils Boost::unit_test_framework)
-target_compile_definitions(test_compare PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME soils_compare COMMAND test_compare --log_level=message --color_output=no)
-set_tests_properties(soils_compare PROPERTIES LABELS soils TIMEOUT 60)
-
-add_executable(test_table1_rows test_table1_rows.cpp)
-target_link_libraries(test_table1_rows PRIVATE soildem_soils Boost::unit_test_framework)
-target_compile_definitions(test_table1_rows PRIVATE BOOST_TEST_DYN_LINK SOILDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_test(NAME soils_table1_rows COMMAND test_table1_rows --log_level=message --color_output=no)
-set_tests_properties(soils_table1_rows PROPERTIES LABELS soils TIMEOUT 60)
-
+# soils/ suites (soildem_boost_test: the top-level CMakeLists.txt)
+soildem_boost_test(TARGET test_matching NAME soils_matching SOURCE test_matching.cpp LIBS soildem_soils
+                   DEFINES SOILDEM_SOILS_DIR="${CMAKE_SOURCE_DIR}/soils" LABEL soils TIMEOUT 60)
+soildem_boost_test(TARGET test_sweep NAME soils_sweep SOURCE test_sweep.cpp LIBS soildem_soils LABEL soils TIMEOUT 300)
+soildem_boost_test(TARGET test_diagnose NAME soils_diagnose SOURCE test_diagnose.cpp LIBS soildem_soils
+                   LABEL soils TIMEOUT 900)
+soildem_boost_test(TARGET test_compare NAME soils_compare SOURCE test_compare.cpp LIBS soildem_soils LABEL soils TIMEOUT 60)
+soildem_boost_test(TARGET test_table1_rows NAME soils_table1_rows SOURCE test_table1_rows.cpp LIBS soildem_soils
+                   DEFINES SOILDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LABEL soils TIMEOUT 60)
 # Kill anywhere, lose nothing: sweep and calibrate killed (SIGKILL) again and again and resumed, through the binary
-add_executable(test_kill_resume test_kill_resume.cpp)
-target_link_libraries(test_kill_resume PRIVATE nlohmann_json::nlohmann_json Boost::unit_test_framework)
-target_include_directories(test_kill_resume PRIVATE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(test_kill_resume PRIVATE BOOST_TEST_DYN_LINK)
-add_dependencies(test_kill_resume soildem)
-add_test(NAME soils_kill_resume COMMAND test_kill_resume --log_level=message --color_output=no -- $<TARGET_FILE:soildem>)
-set_tests_properties(soils_kill_resume PROPERTIES LABELS soils TIMEOUT 180)
-
-add_executable(test_recommend test_recommend.cpp)
-target_link_libraries(test_recommend PRIVATE soildem_soils Boost::unit_test_framework)
-target_compile_definitions(test_recommend PRIVATE BOOST_TEST_DYN_LINK)
-add_test(NAME soils_recommend COMMAND test_recommend --log_level=message --color_output=no)
-set_tests_properties(soils_recommend PROPERTIES LABELS soils TIMEOUT 60)
+soildem_boost_test(TARGET test_kill_resume NAME soils_kill_resume SOURCE test_kill_resume.cpp
+                   LIBS nlohmann_json::nlohmann_json LABEL soils TIMEOUT 180 BINARY)
+soildem_boost_test(TARGET test_recommend NAME soils_recommend SOURCE test_recommend.cpp LIBS soildem_soils
+                   LABEL soils TIMEOUT 60)

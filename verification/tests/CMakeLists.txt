@@ -17,13 +17,10 @@ set(SOILDEM_VERIFICATION_SUITES
   lessons)
 
 foreach(suite ${SOILDEM_VERIFICATION_SUITES})
-  add_executable(verify_${suite} test_${suite}.cpp)
-  target_link_libraries(verify_${suite} PRIVATE soildem_verification Boost::unit_test_framework)
-  target_compile_definitions(verify_${suite} PRIVATE BOOST_TEST_DYN_LINK
-    SOILDEM_PEER_RUNS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peer-runs"
-    SOILDEM_REFERENCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference-data")
-  add_test(NAME verify_${suite} COMMAND verify_${suite} --log_level=message --color_output=no)
-  set_tests_properties(verify_${suite} PROPERTIES LABELS verification TIMEOUT 120)
+  soildem_boost_test(TARGET verify_${suite} NAME verify_${suite} SOURCE test_${suite}.cpp LIBS soildem_verification
+    DEFINES SOILDEM_PEER_RUNS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peer-runs"
+            SOILDEM_REFERENCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference-data"
+    LABEL verification TIMEOUT 120)
 endforeach()
 
 # The lessons (verification/lessons/): their suite reads the lessons' Markdown, the committed study's runs and the
