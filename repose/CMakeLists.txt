@@ -17,6 +17,14 @@ add_library(soildem_repose
   output.cpp
   ${protocol_parts})
 target_compile_definitions(soildem_repose PRIVATE SOILDEM_PROTOCOL_PARTS=${SOILDEM_PROTOCOL_PARTS})
+# For profiling and benchmark builds only: compile the protocol of these models alone (a minute instead of
+# eight), e.g. -DSOILDEM_ONLY_MODELS=HSD-mindlin-linear-C,LSD-coulomb-constant-none (laws' names, rolling
+# "none" spelled out). Every other model is refused at run time with the reason. The tests need all models.
+set(SOILDEM_ONLY_MODELS "" CACHE STRING "profiling builds: compile only these models (normal-tangential-cohesion-rolling,...)")
+if(SOILDEM_ONLY_MODELS)
+  target_compile_definitions(soildem_repose PRIVATE "SOILDEM_ONLY_MODELS=\"${SOILDEM_ONLY_MODELS}\"")
+  message(STATUS "soildem: protocols compiled for ${SOILDEM_ONLY_MODELS} only (a profiling build)")
+endif()
 target_link_libraries(soildem_repose PUBLIC soildem_contact_laws nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE GSL::gsl HDF5::HDF5)
 target_compile_definitions(soildem_repose PUBLIC SOILDEM_HAVE_REPOSE)

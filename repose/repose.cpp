@@ -103,6 +103,11 @@ ReposeResult run_repose(const ReposeConfig& cfg, const ProgressFn& progress) {
 #endif
     check_compatible(cfg.model);
     const ProtocolFn run = find_protocol(model_index(cfg.model), std::make_integer_sequence<int, SOILDEM_PROTOCOL_PARTS>{});
+#ifdef SOILDEM_ONLY_MODELS
+    if (!run)
+        throw IncompatibleModel("this is a profiling build compiled for SOILDEM_ONLY_MODELS=\"" SOILDEM_ONLY_MODELS
+                                "\" only; " + to_string(cfg.model) + " is not among them");
+#endif
     if (!run) throw std::logic_error("no compiled protocol for " + to_string(cfg.model));
     return run(cfg, progress, dt);
 }
