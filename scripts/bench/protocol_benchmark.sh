@@ -25,7 +25,7 @@
 #        WORK (scratch dir), NOTE (a sentence for the table's header, e.g. "development run, machine loaded")
 # Output: the table on stdout and in scripts/bench/results/protocol_benchmark.md; the raw runs (JSON, logs,
 # the packing, runs.jsonl, table.json) in scripts/bench/results/protocol/. Written for soildem.
-# Defaults: ~1 min per round on a quiet 2-core machine with a baseline (~35 s without), plus the baseline's
+# Defaults: ~65 s per round on a quiet 2-core machine with a baseline (~40 s without), plus the baseline's
 # build (~3 min at -j2, once per commit).
 set -euo pipefail
 

@@ -5,7 +5,8 @@ thermo output's atom counts integrated over the run's steps (trapezoid between t
 least every 1000 steps and at each run's first and last step; a run stopped by fix halt has no line at its
 last step: its count there is the Loop line's); plus the 'name value' lines the deck prints.
 
-usage: lammps_log.py LOG   -> JSON {"runs": [{"loop_s", "steps", "atoms_start", "atoms_end", "particle_steps"}...],
+usage: lammps_log.py LOG   -> JSON {"runs": [{"loop_s", "steps", "atoms_start", "atoms_end", "particle_steps",
+                                               "cpu_fraction" (LAMMPS' "% CPU use" of the loop)}...],
                                      "printed": {name: value}}
 """
 import json
@@ -27,6 +28,10 @@ for line in open(sys.argv[1]):
                      "atoms_start": pts[0][1] if pts else None, "atoms_end": atoms_end,
                      "particle_steps": ps})
         thermo, header = [], None
+        continue
+    c = re.match(r"^([0-9.]+)% CPU use", line)
+    if c and runs:  # LAMMPS: the loop's CPU time / its wall time (LIGGGHTS 3.8 does not print it)
+        runs[-1]["cpu_fraction"] = float(c.group(1)) / 100
         continue
     if s and s[0] == "Step" and "Atoms" in s:
         header = s

@@ -6,11 +6,12 @@ soildem: a whole run (repose --json: fill, lift, final settle) and the same run 
 their difference: particle-steps = full - (fill-only - one step of the packing), steps likewise, wall time =
 wall_time_s(full) - wall_time_s(fill-only) (soildem's own clock of run_repose, which covers the fill's set-up,
 the stages and the heap's measurement, not the HDF5 output; the one benchmark step of the fill-only run,
-~1 ms, is left in the fill-only time).
+~1 ms, is left in the fill-only time). CPU time: the two processes' user + system time (/usr/bin/time), whose
+difference also holds the whole run's HDF5 output (a few ms).
 
 peers (LAMMPS, LIGGGHTS): the log of peers/*_protocol.in (runs: presettle, lift, run 0, final settle): lift +
 final settle = the sum of those two runs' Loop times and particle-steps (lammps_log.py); the heap height from
-the final dump (heap_height.py).
+the final dump (heap_height.py). CPU time: each loop's wall time x LAMMPS' "% CPU use" (LIGGGHTS prints none).
 
 usage: protocol_record.py soildem LABEL REP FULL.json FILL.json FULL.time FILL.time LOADS   -> one JSON line
        protocol_record.py peer   LABEL REP LOG DUMP PROC.time LOADS
@@ -58,6 +59,8 @@ if kind == "soildem":
         "final_settled": full.get("final_settled"),
         "lift_settle_steps": steps, "lift_settle_particle_steps": ps_full - ps_fill,
         "lift_settle_wall_s": wall, "lift_settle_particle_steps_per_s": (ps_full - ps_fill) / wall,
+        "lift_settle_cpu_s": tf["cpu_s"] - tb["cpu_s"],
+        "lift_settle_particle_steps_per_cpu_s": (ps_full - ps_fill) / (tf["cpu_s"] - tb["cpu_s"]),
         "fill_wall_s": fill["wall_time_s"], "fill_particle_steps": ps_fill,
         "fill_simulated_s": fill["fill_time_s"] + fill["fill_settle_time_s"], "fill_steps": fill["steps"] - 1,
         "whole_wall_s": full["wall_time_s"], "whole_particle_steps_per_s": full["particle_steps_per_s"],
@@ -78,12 +81,15 @@ else:
         raise SystemExit(f"{sys.argv[4]}: expected the presettle, lift and settle runs, found {len(runs)} runs with steps")
     ps = lift["particle_steps"] + settle["particle_steps"]
     wall = lift["loop_s"] + settle["loop_s"]
+    cpu = (lift["loop_s"] * lift["cpu_fraction"] + settle["loop_s"] * settle["cpu_fraction"]
+           if "cpu_fraction" in lift and "cpu_fraction" in settle else None)
     rec = {
         "code": label, "rep": rep, "particles": lift["atoms_start"],
         "presettle_steps": pre["steps"], "presettle_wall_s": pre["loop_s"],
         "lift_steps": lift["steps"], "settle_steps": settle["steps"],
         "lift_settle_steps": lift["steps"] + settle["steps"], "lift_settle_particle_steps": ps,
         "lift_settle_wall_s": wall, "lift_settle_particle_steps_per_s": ps / wall,
+        "lift_settle_cpu_s": cpu, "lift_settle_particle_steps_per_cpu_s": ps / cpu if cpu else None,
         "lift_wall_s": lift["loop_s"], "settle_wall_s": settle["loop_s"],
         "particles_end": settle["atoms_end"], "carried": log["printed"].get("carried"),
         "process_wall_s": t.get("process_wall_s"), "cpu_s": t.get("cpu_s"), "rss_mb": t.get("rss_mb"),

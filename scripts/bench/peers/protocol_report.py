@@ -43,6 +43,7 @@ for c in codes:
         "lift_settle_wall_s": med(c, "lift_settle_wall_s"), "lift_settle_wall_s_range": span(c, "lift_settle_wall_s"),
         "particle_steps_per_s": med(c, "lift_settle_particle_steps_per_s"),
         "particle_steps_per_s_range": span(c, "lift_settle_particle_steps_per_s"),
+        "particle_steps_per_cpu_s": med(c, "lift_settle_particle_steps_per_cpu_s"),
         "angle_height_deg": [r["angle_height_deg"] for r in rs],
         "heap_height_m": [r["heap_height_m"] for r in rs],
         "rss_mb": med(c, "rss_mb"),
@@ -62,7 +63,9 @@ for s in [c for c in codes if c.startswith("soildem")]:
     for o in [c for c in codes if c != s and not (s == "soildem-baseline" and c == "soildem")]:
         ratios.append({"soildem": s, "against": o,
                        "particle_steps_per_s_ratio": by[s]["particle_steps_per_s"] / by[o]["particle_steps_per_s"],
-                       "wall_time_ratio": by[s]["lift_settle_wall_s"] / by[o]["lift_settle_wall_s"]})
+                       "wall_time_ratio": by[s]["lift_settle_wall_s"] / by[o]["lift_settle_wall_s"],
+                       "particle_steps_per_cpu_s_ratio": by[s]["particle_steps_per_cpu_s"] / by[o]["particle_steps_per_cpu_s"]
+                       if by[o]["particle_steps_per_cpu_s"] else None})
 table = {"meta": meta, "rows": rows, "ratios": ratios}
 with open(os.path.join(raw, "table.json"), "w") as f:
     json.dump(table, f, indent=1)
@@ -100,22 +103,27 @@ L.append(f"Timed: the lift + the final settle, one core each, {meta['reps']} rou
          f"({', '.join(codes)}, ...). soildem: wall_time_s of the whole run minus that of the same run stopped after "
          f"its fill (--benchmark-steps 1; the fill is deterministic, the same packing in both: checked); peers: the "
          f"sum of the lift's and the settle's 'Loop time'. particle-steps = the particles alive summed over the steps "
-         f"(soildem's count; the peers' thermo atom counts every 1000 steps, trapezoid).")
+         f"(soildem's count; the peers' thermo atom counts every 1000 steps, trapezoid). CPU-seconds (less sensitive "
+         f"to a shared machine's load, not to a busy hyperthread sibling): soildem the two processes' user + system "
+         f"time's difference, LAMMPS each loop's time x its '% CPU use'; LIGGGHTS reports none. On a loaded machine "
+         f"the subtraction is the weak point: a burst of load in one of soildem's two runs moves the difference "
+         f"(see the min – max and the load table).")
 L.append("")
-L.append("| code | rounds | particles start → end (median) | lift steps | settle steps | wall time to the angle [s], median (min – max) | particle-steps/s, median (min – max) | angle_height [deg] per round | peak RSS [MB] |")
-L.append("|---|---|---|---|---|---|---|---|---|")
+L.append("| code | rounds | particles start → end (median) | lift steps | settle steps | wall time to the angle [s], median (min – max) | particle-steps/s, median (min – max) | particle-steps per CPU-second, median | angle_height [deg] per round | peak RSS [MB] |")
+L.append("|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
     lo, hi = r["lift_settle_wall_s_range"]
     plo, phi = r["particle_steps_per_s_range"]
     L.append(f"| {r['code']} | {r['runs']} | {r['particles']} → {r['particles_end']:.0f} | {r['lift_steps']:.0f} | "
              f"{r['settle_steps']:.0f} | {f2(r['lift_settle_wall_s'])} ({f2(lo)} – {f2(hi)}) | "
-             f"{m(r['particle_steps_per_s'])} ({m(plo)} – {m(phi)}) | "
+             f"{m(r['particle_steps_per_s'])} ({m(plo)} – {m(phi)}) | {m(r['particle_steps_per_cpu_s']) or 'not reported'} | "
              f"{', '.join(f2(a, 1) for a in r['angle_height_deg'])} | {r['rss_mb']:.0f} |")
 L.append("")
-L.append("| soildem binary | against | particle-steps/s: soildem ÷ it (> 1: soildem faster) | wall time to the angle: soildem ÷ it |")
-L.append("|---|---|---|---|")
+L.append("| soildem binary | against | particle-steps/s: soildem ÷ it (> 1: soildem faster) | wall time to the angle: soildem ÷ it | particle-steps per CPU-second: soildem ÷ it |")
+L.append("|---|---|---|---|---|")
 for q in ratios:
-    L.append(f"| {q['soildem']} | {q['against']} | {f2(q['particle_steps_per_s_ratio'])} | {f2(q['wall_time_ratio'])} |")
+    L.append(f"| {q['soildem']} | {q['against']} | {f2(q['particle_steps_per_s_ratio'])} | {f2(q['wall_time_ratio'])} | "
+             f"{f2(q['particle_steps_per_cpu_s_ratio'])} |")
 L.append("")
 L.append("**The fill** (soildem only; its wall time is not in the figures above):")
 L.append("")
