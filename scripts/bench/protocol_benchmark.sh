@@ -199,7 +199,7 @@ git -C "$root" diff --quiet HEAD -- . 2>/dev/null || dirty=" + uncommitted chang
 jq -n --arg date "$(date -u +%Y-%m-%dT%H:%MZ)" --arg machine "$(lscpu | sed -n 's/^Model name: *//p' | head -1)" \
     --arg cores "$(nproc --all)" --arg commit "$(git -C "$root" rev-parse --short HEAD)" --arg dirty "$dirty" \
     --arg soildem "$bin" --arg built "$(date -u -r "$bin" +%Y-%m-%dT%H:%MZ)" --argjson baseline "$base_json" \
-    --arg versions "${versions%; }" --arg note "${NOTE:+$NOTE. }$build_note" --argjson reps "$reps" \
+    --arg versions "${versions%; }" --arg note "${NOTE:+$NOTE; }$build_note" --argjson reps "$reps" \
     --argjson particles "$(jq .particles_inserted "$first")" --arg seed "$seed" --argjson dt "$dt" \
     --argjson settle_t "$(jq .final_settle_time_s "$first")" --argjson settle "$settle" --argjson pre "$presettle_s" \
     --arg fill_note "The peers' own fill (LAMMPS fix pour at soildem's 0.2 kg/s) is not timed: soildem's pour is an inlet that rises with the packing's surface (10 mm above it), fix pour inserts into a fixed region, so the two fills would not be the same case; both peers start from soildem's packing instead." \

@@ -88,7 +88,10 @@ if meta.get("baseline"):
     b = meta["baseline"]
     L.append(f"Baseline: {b['rev']} = {b['commit']}, built {b['built']} with -DSOILDEM_ONLY_MODELS={b['models']}"
              f" ({b['build_note']}), binary {b['binary']}.")
-L.append(f"Peers: {meta['peers_versions']}. {meta['note'] if meta.get('note') else ''}".rstrip())
+L.append(f"Peers: {meta['peers_versions']}.")
+if meta.get("note"):
+    L.append("")
+    L.append(f"**{meta['note'].rstrip('. ')}.**")
 L.append("")
 case = meta["case"]
 L.append(f"**Case** (the same in every code, but for the differences listed below): soildem's poured fill of {case['particles']} spheres of 5 mm (seed "
