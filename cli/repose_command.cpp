@@ -137,7 +137,7 @@ void add_repose_command(CLI::App& app) {
     cmd->add_flag("--no-png", opts->no_png, "do not draw the heap picture");
     cmd->add_option("--rolling", opts->rolling, "rolling resistance none|A|C (overrides the file)");
     cmd->add_option("--rolling-friction", opts->rolling_friction, "rolling friction mu_r of every contact (overrides the file)");
-    cmd->add_option("--fill", opts->fill, "how the cylinder is filled: pour (default: an inlet rains particles) or layers");
+    cmd->add_option("--fill", opts->fill, "how the cylinder is filled: pour (default: an inlet rains particles), layers, or lattice (all at once on a cubic lattice: benchmarks of large packings)");
     cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = all)");
     cmd->add_option("--benchmark-steps", opts->benchmark_steps,
                     "benchmark case: after the fill, time this many steps of the packing at rest and stop");

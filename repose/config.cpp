@@ -26,7 +26,8 @@ ReposeConfig::ReposeConfig() {
 }
 
 namespace {
-constexpr std::pair<FillMethod, const char*> kFillMethods[] = {{FillMethod::pour, "pour"}, {FillMethod::layers, "layers"}};
+constexpr std::pair<FillMethod, const char*> kFillMethods[] = {
+    {FillMethod::pour, "pour"}, {FillMethod::layers, "layers"}, {FillMethod::lattice, "lattice"}};
 /// A JSON value as the user wrote it, cut to 40 characters for a one-line message.
 std::string shown(const nlohmann::json& v) {
     const std::string t = v.dump();
@@ -40,13 +41,16 @@ const char* to_string(FillMethod m) {
     return "?";
 }
 
-FillMethod parse_fill_method(const std::string& s) {
+std::string fill_method_names() {
     std::string names;
-    for (const auto& [k, name] : kFillMethods) {
+    for (const auto& [k, name] : kFillMethods) names += (names.empty() ? "" : ", ") + std::string(name);
+    return names;
+}
+
+FillMethod parse_fill_method(const std::string& s) {
+    for (const auto& [k, name] : kFillMethods)
         if (s == name) return k;
-        names += (names.empty() ? "" : ", ") + std::string(name);
-    }
-    throw InvalidParameter("protocol.fill = '" + s + "' is not a fill method (allowed: " + names + ")");
+    throw InvalidParameter("protocol.fill = '" + s + "' is not a fill method (allowed: " + fill_method_names() + ")");
 }
 
 namespace {
@@ -232,7 +236,7 @@ ReposeConfig config_from_json(const nlohmann::json& j, ReposeConfig c) {
             nlohmann::json rest = value;
             if (rest.is_object() && rest.contains("fill")) {
                 c.protocol.fill = named("protocol.fill", rest["fill"], [&] {
-                    return parse_fill_method(text_of(rest["fill"], "protocol.fill", "pour or layers"));
+                    return parse_fill_method(text_of(rest["fill"], "protocol.fill", fill_method_names().c_str()));
                 });
                 rest.erase("fill");
             }

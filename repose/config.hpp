@@ -24,10 +24,14 @@ struct Geometry {
 
 /// How the cylinder is filled. pour: an inlet rains particles at random positions at a stated mass rate
 /// (the paper's volumetric feed); layers: square-lattice layers dropped onto the packing (soildem's fill
-/// before the poured one, kept to reproduce the studies made with it and to measure what the fill changes).
-enum class FillMethod { pour, layers };
+/// before the poured one, kept to reproduce the studies made with it and to measure what the fill changes);
+/// lattice: the whole cylinder filled at once on a simple cubic lattice (lattice_sites), for benchmarks of
+/// large packings (10^5-10^6 spheres), which the other fills insert at a cost growing as N^2 - not a
+/// physical fill.
+enum class FillMethod { pour, layers, lattice };
 const char* to_string(FillMethod);
 FillMethod parse_fill_method(const std::string&);  ///< throws InvalidParameter naming protocol.fill
+std::string fill_method_names();                   ///< "pour, layers, lattice"
 
 struct Protocol {
     FillMethod fill = FillMethod::pour;

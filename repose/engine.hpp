@@ -82,7 +82,7 @@ public:
     std::size_t pairs() const { return pair_i_.size(); }
     std::size_t contacts() const {
         std::size_t n = 0;
-        for (const Slot& s : slot_) n += s.active != 0;
+        for (char a : active_) n += a != 0;
         return n;
     }
     /// Particles below this height are removed and counted as spilled.
@@ -91,6 +91,17 @@ public:
     /// Largest overlap / smaller radius of any contact since the last reset (the impacts a stage produced).
     double peak_overlap_fraction() const { return peak_overlap_; }
     void reset_peak_overlap() { peak_overlap_ = 0; }
+    /// Fastest approach (relative normal speed, m/s) of a pair or a particle and a wall at the step it came
+    /// within reach (touching, or a cohesion's range) since the last reset: the impacts the time step must
+    /// resolve.
+    double peak_impact_speed() const { return peak_impact_; }
+    void reset_peak_impact_speed() { peak_impact_ = 0; }
+    /// A faster impact than `v` stops the run (Unstable, with `why` in the message): the time step was chosen
+    /// for impacts up to v. 0: no limit.
+    void set_impact_speed_limit(double v, std::string why) {
+        impact_limit_ = v;
+        impact_why_ = std::move(why);
+    }
 
     /// Removes particle i (e.g. trimming the fill); its contacts end.
     void remove(std::size_t i) {
@@ -199,7 +210,7 @@ public:
         pair_j_.resize(kept);
         hist_.resize(kept);
         reach_.resize(kept);
-        slot_.resize(kept);
+        active_.resize(kept);
         p_ = std::move(q);
         cyl_hist_ = std::move(cyl);
         base_hist_ = std::move(base);
@@ -331,13 +342,14 @@ private:
         pair_j_ = std::move(new_j);
         hist_ = std::move(new_hist);
         reach_ = std::move(new_reach);
-        slot_.resize(pair_i_.size());
+        active_.assign(pair_i_.size(), 0);
     }
 
     // ---- forces ---------------------------------------------------------------------------------------
     struct Slot {
         Vec3 force, torque_i, torque_j;  // force on i; torques on i and j
         double overlap_ratio;
+        double impact_speed = 0;         // s_dot at the step the pair came within reach, else 0
         char active;
     };
 
@@ -359,8 +371,10 @@ private:
                 reach_[k] = 0;
             }
             out.active = 0;
+            out.impact_speed = 0;
             return;
         }
+        const bool onset = !reach_[k];
         reach_[k] = 1;
         const double dist = std::sqrt(dist2);
         Kinematics kin;
@@ -368,6 +382,7 @@ private:
         kin.s = ri + rj - dist;
         const Vec3 v_rel = p_.v[i] - p_.v[j] + (ri * p_.w[i] + rj * p_.w[j]).cross(kin.n);
         kin.s_dot = v_rel.dot(kin.n);
+        out.impact_speed = onset ? kin.s_dot : 0.0;
         kin.v_t = v_rel - kin.s_dot * kin.n;
         const Vec3 w_rel = p_.w[i] - p_.w[j];
         kin.w_roll = w_rel - w_rel.dot(kin.n) * kin.n;
@@ -418,7 +433,7 @@ private:
 
     /// A particle against a wall (closest point q, wall velocity), written to f and torque of i.
     [[gnu::flatten]] void wall_contact(std::size_t i, const Vec3& q, const Vec3& wall_v, const Params& prm, History& h, char& reached,
-                      double& worst) {
+                      double& worst, double& impact) {
         const Vec3 d = q - p_.x[i];
         const double ri = p_.radius[i];
         const double reach = ri + Model::range(prm);
@@ -430,6 +445,7 @@ private:
             }
             return;
         }
+        const bool onset = !reached;
         reached = 1;
         const double dist = std::sqrt(dist2);
         Kinematics kin;
@@ -437,6 +453,7 @@ private:
         kin.s = ri - dist;
         const Vec3 v_rel = p_.v[i] - wall_v + ri * p_.w[i].cross(kin.n);
         kin.s_dot = v_rel.dot(kin.n);
+        if (onset) impact = std::max(impact, kin.s_dot);
         kin.v_t = v_rel - kin.s_dot * kin.n;
         kin.w_roll = p_.w[i] - p_.w[i].dot(kin.n) * kin.n;
         kin.dt = dt_;
@@ -454,8 +471,9 @@ private:
             p_.f[i].setZero();
             p_.torque[i].setZero();
         }
-        double worst = 0;
+        double worst = 0, impact = 0;
         auto gather = [&](std::ptrdiff_t k, const Slot& s) {  // fixed pair order: the sums are deterministic
+            impact = std::max(impact, s.impact_speed);
             if (!s.active) return;
             const int i = pair_i_[k], j = pair_j_[k];
             p_.f[i] += s.force;
@@ -469,12 +487,16 @@ private:
                 Slot s;
                 pair_contact(static_cast<std::size_t>(k), s);
                 gather(k, s);
-                slot_[k].active = s.active;  // contacts() counts them
+                active_[k] = s.active;  // contacts() counts them
             }
-        } else {
+        } else {  // the slots (88 bytes a pair) exist only for a run on several threads
+            slot_.resize(pair_i_.size());
 #pragma omp parallel for schedule(static)
             for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k), slot_[k]);
-            for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
+            for (std::ptrdiff_t k = 0; k < m; ++k) {
+                gather(k, slot_[k]);
+                active_[k] = slot_[k].active;
+            }
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
         // cheap bounds first: most particles are nowhere near a wall
@@ -482,26 +504,30 @@ private:
         const double inner2 = cylinder_.radius > wall_reach ? (cylinder_.radius - wall_reach) * (cylinder_.radius - wall_reach) : -1;
         const double outer2 = (cylinder_.radius + wall_reach) * (cylinder_.radius + wall_reach);
         const double cyl_lo = cylinder_.bottom - wall_reach, cyl_hi = cylinder_.bottom + cylinder_.height + wall_reach;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst, impact)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (!p_.alive[i]) continue;
             const int sp = p_.species[i];
             const Vec3& x = p_.x[i];
             const double r2 = x.x() * x.x() + x.y() * x.y();
             if (cylinder_.present && x.z() > cyl_lo && x.z() < cyl_hi && r2 > inner2 && r2 < outer2)
-                wall_contact(i, cylinder_.closest(x), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst);
+                wall_contact(i, cylinder_.closest(x), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst, impact);
             else if (cyl_reach_[i]) {
                 cyl_hist_[i] = History{};
                 cyl_reach_[i] = 0;
             }
             if (x.z() < wall_reach)
-                wall_contact(i, base_.closest(x), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst);
+                wall_contact(i, base_.closest(x), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst, impact);
             else if (base_reach_[i]) {
                 base_hist_[i] = History{};
                 base_reach_[i] = 0;
             }
         }
         peak_overlap_ = std::max(peak_overlap_, worst);
+        peak_impact_ = std::max(peak_impact_, impact);
+        if (impact_limit_ > 0 && impact > impact_limit_)
+            throw Unstable("an impact at " + std::to_string(impact) + " m/s at t = " + std::to_string(time_) +
+                           " s is faster than the " + std::to_string(impact_limit_) + " m/s " + impact_why_);
         if (!(worst <= max_overlap_fraction_))
             throw Unstable("an overlap reached " + std::to_string(worst * 100) + " % of a radius at t = " +
                            std::to_string(time_) + " s (bound " + std::to_string(max_overlap_fraction_ * 100) +
@@ -517,7 +543,8 @@ private:
     CylinderWall cylinder_;
     BaseDisk base_;
     double floor_ = -1e300;
-    double peak_overlap_ = 0;
+    double peak_overlap_ = 0, peak_impact_ = 0, impact_limit_ = 0;
+    std::string impact_why_;
     double time_ = 0;
     long steps_ = 0, rebuilds_ = 0;
     double particle_steps_ = 0;
@@ -527,8 +554,8 @@ private:
 
     std::vector<int> pair_i_, pair_j_;
     std::vector<History> hist_;
-    std::vector<char> reach_;
-    std::vector<Slot> slot_;
+    std::vector<char> reach_, active_;  // per pair: within reach last step; exerting a force now
+    std::vector<Slot> slot_;              // several threads only: each pair's force, gathered in pair order
     std::vector<Vec3> x_at_build_;
     std::vector<History> cyl_hist_, base_hist_;
     std::vector<char> cyl_reach_, base_reach_;

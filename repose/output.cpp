@@ -34,6 +34,8 @@ nlohmann::json result_json(const ReposeResult& r) {
     j["fill_coordination"] = r.packing.coordination;
     j["fill_order_q6"] = r.packing.order_q6;
     j["fill_peak_overlap_fraction"] = r.fill_peak_overlap_fraction;
+    j["fill_peak_impact_speed_m_s"] = r.fill_peak_impact_speed;
+    j["heap_peak_impact_speed_m_s"] = r.heap_peak_impact_speed;
     if (r.bonds_formed >= 0) {
         j["bonds_formed"] = r.bonds_formed;
         j["bonds_intact"] = r.bonds_intact;
@@ -49,6 +51,9 @@ nlohmann::json result_json(const ReposeResult& r) {
     j["steps"] = r.steps;
     j["dt_s"] = r.dt;
     j["wall_time_s"] = r.wall_time;
+    j["fill_wall_time_s"] = r.fill_wall_time;
+    j["lift_wall_time_s"] = r.lift_wall_time;
+    j["final_settle_wall_time_s"] = r.final_settle_wall_time;
     j["particle_steps_per_s"] = r.particle_steps_per_s;
     j["reached_base_edge"] = r.heap.reached_base_edge;
     j["collapsed"] = r.heap.collapsed;

@@ -85,7 +85,10 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     // the pour also has up to ~0.1 s of feed in the air when the surface reaches the fill height
     const double m_mean = cfg.particle.density * M_PI * d_mean * d_mean * d_mean / 6;
     const std::size_t in_flight = pr.fill == FillMethod::pour ? static_cast<std::size_t>(pr.pour_rate * 0.1 / m_mean) : 0;
-    const std::size_t pool = static_cast<std::size_t>(pr.fill_overfill * estimate) + 2 * layer.size() + in_flight;
+    const LatticeFill lattice = pr.fill == FillMethod::lattice ? lattice_fill(g, pr.fill_height) : LatticeFill{};
+    const std::size_t pool = pr.fill == FillMethod::lattice
+                                 ? lattice.sites()
+                                 : static_cast<std::size_t>(pr.fill_overfill * estimate) + 2 * layer.size() + in_flight;
     for (std::size_t i = 0; i < pool; ++i) {
         const int sp = pick(rng);
         particles.add(Vec3(0, 0, -1), 0.5 * sizes[sp], cfg.particle.density, sp);
@@ -192,7 +195,13 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     // 1. fill (to above the fill height), settle, trim everything whose top is above the fill height, settle
     //    again. The first stage of either method ends when the packing tops the fill height and the last
     //    particles have landed.
+    // A Hertz contact's duration shortens with the impact speed (t_c ~ v^-1/5): its time step was chosen for
+    // impacts up to numerics.design_speed, so a faster one stops the run (the linear laws' t_c does not depend on it)
+    if (is_hertzian(Model::Normal::info))
+        engine.set_impact_speed_limit(cfg.numerics.design_speed,
+                                      "numerics.design_speed the Hertz time step was chosen for; raise numerics.design_speed");
     engine.reset_peak_overlap();
+    engine.reset_peak_impact_speed();
     const double fill_t0 = engine.time();
     if (pr.fill == FillMethod::pour) {
         // An inlet: a disk of radius r_inlet whose sphere centres span 2 d_max in height, its bottom
@@ -262,6 +271,16 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
             }
             engine.step();
         }
+        res.particles_generated = next;
+    } else if (pr.fill == FillMethod::lattice) {
+        // lattice: every site at once, at rest, each centre jittered horizontally by up to 1 % of d_max
+        std::uniform_real_distribution<double> nudge(-0.01 * d_max, 0.01 * d_max);
+        std::size_t next = 0;
+        for (int l = 0; l < lattice.layers; ++l)
+            for (const auto& [x, y] : lattice.layer) {
+                const double jx = nudge(rng), jy = nudge(rng);
+                engine.place(next++, Vec3(x + jx, y + jy, lattice.first_z + l * lattice.spacing), Vec3::Zero());
+            }
         res.particles_generated = next;
     } else
     // layers: insert two lattice layers at a time just above the packing once the previous ones have
@@ -335,6 +354,11 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
             }
         res.packing = measure_packing(res.fill_position, res.fill_radius, cfg.particle.density, r_cyl, pr.fill_height, d_mean);
     }
+    const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+    res.fill_wall_time = since(started);
+    const auto lift_started = clock::now();
+    res.fill_peak_impact_speed = engine.peak_impact_speed();
+    engine.reset_peak_impact_speed();
     // a parallel bond forms between the settled fill's touching (or near) particles, before the lift
     if constexpr (Model::has_bond) res.bonds_formed = static_cast<long>(engine.form_bonds(cfg.particle_particle.bond_formation_gap));
     if (cfg.numerics.benchmark_steps > 0) {
@@ -367,6 +391,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
             if ((!inside && c.bottom >= heap_top + pr.lift_clearance) || c.bottom >= pr.lift_max_height) break;
         }
         res.lift_time = engine.time() - t0;
+        res.lift_wall_time = since(lift_started);
     }
     engine.cylinder().velocity = 0;
     {  // a cylinder with nothing left inside is taken away; one still holding particles stays where it stopped
@@ -377,7 +402,9 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     }
 
     // 3. settle the heap and measure it
+    const auto settle_started = clock::now();
     res.final_settled = settle_heap(res.final_settle_time);
+    res.heap_peak_impact_speed = engine.peak_impact_speed();
     if constexpr (Model::has_bond) res.bonds_intact = static_cast<long>(engine.bonds_intact());
 
     const Particles& p = engine.particles();
@@ -398,6 +425,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     res.heap = measure_heap(res.position, res.radius, {g.base_diameter, d_mean, pr.fill_height, g.cylinder_diameter},
                             res.particles_spilled,
                             res.particles_inserted ? static_cast<double>(res.particles_carried) / res.particles_inserted : 0);
+    res.final_settle_wall_time = since(settle_started);
     finish();
     report("done", mean_energy());
     return res;

@@ -23,7 +23,9 @@ ProtocolFn find_protocol(std::size_t model_index, std::integer_sequence<int, Par
 
 double protocol_time_bound(const ReposeConfig& c) {
     const Protocol& p = c.protocol;
-    return p.fill_max_time + 2 * p.fill_settle_max_time + p.lift_max_height / p.lift_speed + p.settle_max_time;
+    const double fill = p.fill == FillMethod::lattice ? 0.0 : p.fill_max_time;  // the lattice is placed at once
+    if (c.numerics.benchmark_steps > 0) return fill + 2 * p.fill_settle_max_time;  // then the timed steps alone
+    return fill + 2 * p.fill_settle_max_time + p.lift_max_height / p.lift_speed + p.settle_max_time;
 }
 
 RunPlan plan_run(const ReposeConfig& cfg) {
@@ -35,7 +37,7 @@ RunPlan plan_run(const ReposeConfig& cfg) {
                 "(0, " + format_value(bound) + "] s: at least 10 steps per shortest contact (stable bound)");
         p.dt = cfg.numerics.dt;
     }
-    p.simulated_time = protocol_time_bound(cfg);
+    p.simulated_time = protocol_time_bound(cfg) + static_cast<double>(cfg.numerics.benchmark_steps) * p.dt;
     p.steps = p.simulated_time / p.dt;
     p.particles = estimated_fill_particles(cfg);
     p.wall_time = p.particles * p.steps / kPlannedParticleStepsPerSecond;
@@ -47,6 +49,7 @@ namespace {
 /// The field that made a run long, as the user wrote it: of the protocol's caps if its simulated time grew
 /// more than its time step shrank against the default case of the same model, else of what sets the step.
 std::string longest_cause(const ReposeConfig& c, const RunPlan& p) {
+    if (static_cast<double>(c.numerics.benchmark_steps) * p.dt > 0.5 * p.simulated_time) return "numerics.benchmark_steps";
     ReposeConfig ref;
     ref.model = c.model;
     const Protocol &a = c.protocol, &b = ref.protocol;
@@ -75,8 +78,10 @@ std::string longest_cause(const ReposeConfig& c, const RunPlan& p) {
 void check_run_length(const ReposeConfig& c, const RunPlan& p) {
     if (!(p.particles <= kMaxParticles))  // memory, ~2 kB a particle (README): not a choice --allow-long can make
         throw InvalidParameter("geometry.particle_diameter = " + format_value(c.geometry.particle_diameter) +
-                               " m: this fill needs ~" + format_value(std::round(p.particles)) + " particles (0.60 of "
-                               "the fill volume), above the " + format_value(kMaxParticles) + " a repose run holds");
+                               " m: this fill needs ~" + format_value(std::round(p.particles)) +
+                               (c.protocol.fill == FillMethod::lattice ? " particles (the lattice's sites), above the "
+                                                                       : " particles (0.60 of the fill volume), above the ") +
+                               format_value(kMaxParticles) + " a repose run holds");
     if (p.steps <= p.step_limit) return;
     const std::string cause = longest_cause(c, p);
     const nlohmann::json written = to_json(c);

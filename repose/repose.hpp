@@ -6,8 +6,11 @@
 #include "config.hpp"
 #include "measure.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace soildem {
@@ -24,10 +27,15 @@ struct ReposeResult {
     double critical_dt = 0;               ///< shortest contact time / 10 [s]: a larger user dt is refused
     double simulated_time = 0;            ///< [s]
     double wall_time = 0;                 ///< [s]
+    double fill_wall_time = 0;            ///< [s] of wall_time: the fill and its settles (stage times for benchmarks)
+    double lift_wall_time = 0;            ///< [s] the lift
+    double final_settle_wall_time = 0;    ///< [s] the final settle and the measurement
     double particle_steps_per_s = 0;
     double fill_time = 0;                 ///< [s] simulated: the pour (or the layers) until the last particle landed
     double fill_settle_time = 0, lift_time = 0, final_settle_time = 0;  ///< [s] simulated, per stage
     double fill_peak_overlap_fraction = 0;  ///< largest overlap / radius during the fill's first stage (impacts)
+    double fill_peak_impact_speed = 0;      ///< [m/s] fastest approach at a contact's onset, fill and its settles
+    double heap_peak_impact_speed = 0;      ///< [m/s] the same from the lift to the end (the collapse)
     PackingMeasurement packing;           ///< the settled, trimmed fill before the lift
     long bonds_formed = -1, bonds_intact = -1;  ///< parallel bonds formed after the fill and holding at the end
                                                 ///< (-1: the model has none)
@@ -57,13 +65,39 @@ double automatic_time_step(const ReposeConfig&);
 double time_step_bound(const ReposeConfig&);
 
 /// The longest simulated time the protocol's caps allow [s]: fill_max_time + 2 fill_settle_max_time +
-/// lift_max_height / lift_speed + settle_max_time. run_repose refuses a run whose steps (this / dt) exceed
+/// lift_max_height / lift_speed + settle_max_time (the lattice fill takes no fill time; a benchmark run,
+/// numerics.benchmark_steps > 0, ends after the fill's settles: plan_run adds its timed steps). run_repose refuses a run whose steps (this / dt) exceed
 /// numerics.max_steps before it starts.
 double protocol_time_bound(const ReposeConfig&);
 
+/// The lattice fill (FillMethod::lattice): a simple cubic lattice of spacing 1.02 d_max inside the cylinder
+/// (centres at most r_cyl - 0.52 d_max from the axis), layers from z = 0.51 d_max up to a top at most
+/// fill_height. The fill jitters each centre by up to 1 % of d_max horizontally, so the columns give way.
+struct LatticeFill {
+    double spacing = 0, first_z = 0;
+    int layers = 0;
+    std::vector<std::pair<double, double>> layer;  ///< one layer's (x, y)
+    std::size_t sites() const { return layer.size() * static_cast<std::size_t>(layers); }
+};
+inline LatticeFill lattice_fill(const Geometry& g, double fill_height) {
+    LatticeFill f;
+    const double d_max = g.particle_diameter * (1 + g.size_spread);
+    f.spacing = 1.02 * d_max;
+    f.first_z = 0.51 * d_max;
+    f.layers = std::max(0, static_cast<int>(std::floor((fill_height - 0.5 * d_max - f.first_z) / f.spacing)) + 1);
+    const double r_inner = 0.5 * g.cylinder_diameter - 0.52 * d_max;
+    // at most 2000 sites from the axis: a layer of 1.26e7 sites, beyond kMaxParticles, which is then refused
+    const int half = static_cast<int>(std::min(r_inner / f.spacing, 2000.0));
+    for (int ix = -half; ix <= half; ++ix)
+        for (int iy = -half; iy <= half; ++iy)
+            if (std::hypot(ix * f.spacing, iy * f.spacing) <= r_inner) f.layer.emplace_back(ix * f.spacing, iy * f.spacing);
+    return f;
+}
+
 /// The particles the fill needs: 0.60 of the cylinder's volume up to fill_height in spheres of particle_diameter
-/// (the fill's pool is this times fill_overfill; the run plan's particle count).
+/// (the fill's pool is this times fill_overfill; the run plan's particle count); the lattice fill's sites.
 inline double estimated_fill_particles(const ReposeConfig& c) {
+    if (c.protocol.fill == FillMethod::lattice) return static_cast<double>(lattice_fill(c.geometry, c.protocol.fill_height).sites());
     const double d = c.geometry.particle_diameter, r_cyl = 0.5 * c.geometry.cylinder_diameter;
     const double fill_volume = M_PI * r_cyl * r_cyl * c.protocol.fill_height;
     return 0.60 * fill_volume / (M_PI * d * d * d / 6);

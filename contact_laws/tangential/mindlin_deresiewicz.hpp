@@ -121,11 +121,19 @@ struct MindlinDeresiewicz {
         }
         return e;
     }
-    static void start_branch(History& h, double limit, double scale) {
-        h.turn_fraction = elastic(h, limit).fraction;
+    /// A branch from here; `fraction` is the force now (elastic(h, limit).fraction, when the caller has it).
+    static void start_branch(History& h, const Vec3& fraction, double scale) {
+        h.turn_fraction = fraction;
         h.turn = h.delta;
         h.scale = scale;
         h.branch = true;
+    }
+    static void start_branch(History& h, double limit, double scale) { start_branch(h, elastic(h, limit).fraction, scale); }
+    /// A branch where the load changed and nothing slipped: S = 1 + f*.d/|d|, the margin to the slip limit along
+    /// the step d (S = 1 from rest: the virgin curve), kept above 0.
+    static void start_stick_branch(History& h, double limit, const Vec3& step, double size) {
+        const Vec3 f = elastic(h, limit).fraction;
+        start_branch(h, f, std::max(1 + f.dot(step) / size, 1e-9));
     }
     /// Re-expresses the state at the slip limit of a grown load (ratio = mu N_old / mu N < 1) with the same
     /// force; where the step slides on (`slip_zone`), the slipping annulus keeps its traction at mu p and so
@@ -211,8 +219,7 @@ struct MindlinDeresiewicz {
             const bool stick = kt0 * size <= cap - old_cap;
             const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
             if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, !stick && travel.dot(step) > 0);
-            if (stick && size > 0)
-                start_branch(h, limit, std::max(1 + elastic(h, limit).fraction.dot(step) / size, 1e-9));
+            if (stick && size > 0) start_stick_branch(h, limit, step, size);
             advance(h, step, limit);
         } else if (cap < old_cap) {  // falling load: only the slipping annulus follows it
             const double size = step.norm();
@@ -221,7 +228,7 @@ struct MindlinDeresiewicz {
             if (stick) {  // the step unloads the force at most as fast as the load falls: nothing slips
                 if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, false);
                 clip_turn(h, limit);
-                start_branch(h, limit, std::max(1 + elastic(h, limit).fraction.dot(step) / size, 1e-9));
+                start_stick_branch(h, limit, step, size);
             } else if (h.branch && old_limit > 0) {
                 keep_force(h, old_limit, limit, old_cap / cap, true);
                 widen_to_limit(h, limit);

@@ -18,3 +18,6 @@ soildem_boost_test(TARGET test_settle NAME settle SOURCE test_settle.cpp LIBS so
 # SOILDEM_FUZZ_LONG=1 for every mutation)
 soildem_boost_test(TARGET test_input_fuzz NAME input_fuzz SOURCE test_input_fuzz.cpp LIBS soildem_repose
                    LABEL repose TIMEOUT 120 BINARY)
+
+# Impact speeds against free fall and closing speed, the design-speed check, the lattice fill's count (a few s)
+soildem_boost_test(TARGET test_impacts NAME impacts SOURCE test_impacts.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)

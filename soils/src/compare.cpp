@@ -2,6 +2,7 @@
 
 #include "report.hpp"
 #include "repose/output.hpp"
+#include "repose/timing_fields.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -20,7 +21,7 @@ namespace {
 bool same_physics(const nlohmann::json& a, const nlohmann::json& b) {
     const nlohmann::json ra = a.value("results", nlohmann::json::object()), rb = b.value("results", nlohmann::json::object());
     for (const auto& [key, value] : ra.items()) {
-        if (key == "wall_time_s" || key == "particle_steps_per_s" || key == "threads" || key == "collapsed") continue;
+        if (is_timing_field(key) || key == "collapsed") continue;
         if (rb.contains(key) && rb[key] != value) return false;
     }
     return true;

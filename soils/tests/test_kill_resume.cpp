@@ -3,11 +3,12 @@
 // at delays that step through the run (while runs simulate, while their files are written, between runs,
 // while the summary is written), each time resumed, until one resumed process finishes. The final outputs must
 // equal an uninterrupted run's once the timing fields are removed: the same run files, each run's JSON equal
-// but for wall_time_s and particle_steps_per_s, no temporary file left; calibrate's CSV identical and its
+// but for the timing fields (repose/timing_fields.hpp: wall times, rates, threads), no temporary file left; calibrate's CSV identical and its
 // Markdown identical but for the wall-time sentence. A run file cut short is detected and redone.
 #define BOOST_TEST_MODULE kill_resume
 #include <boost/test/unit_test.hpp>
 
+#include "repose/timing_fields.hpp"
 #include "repose/tests/spawn.hpp"
 
 #include <nlohmann/json.hpp>
@@ -73,10 +74,11 @@ int kill_and_resume(std::vector<std::string> args, const std::string& out_flag_v
 }
 
 nlohmann::json without_timing(nlohmann::json j) {
-    if (j.contains("results")) {
-        j["results"].erase("wall_time_s");
-        j["results"].erase("particle_steps_per_s");
-    }
+    if (!j.contains("results")) return j;
+    nlohmann::json kept = nlohmann::json::object();
+    for (const auto& [key, value] : j["results"].items())
+        if (!soildem::is_timing_field(key)) kept[key] = value;
+    j["results"] = kept;
     return j;
 }
 

@@ -3,7 +3,8 @@
 
 soildem: a whole run (repose --json: fill, lift, final settle) and the same run stopped after its fill
 (--benchmark-steps 1: the fill is deterministic, so it costs the same work). The lift + final settle part is
-their difference: particle-steps = full - (fill-only - one step of the packing), steps likewise, wall time =
+their difference: particle-steps = full - (fill-only - one step of the packing), steps likewise; wall time =
+the full run's lift_wall_time_s + final_settle_wall_time_s where the binary reports them, else
 wall_time_s(full) - wall_time_s(fill-only) (soildem's own clock of run_repose, which covers the fill's set-up,
 the stages and the heap's measurement, not the HDF5 output; the one benchmark step of the fill-only run,
 ~1 ms, is left in the fill-only time). CPU time: the two processes' user + system time (/usr/bin/time), whose
@@ -52,13 +53,17 @@ if kind == "soildem":
     ps_full = full["particle_steps_per_s"] * full["wall_time_s"]
     ps_fill = fill["particle_steps_per_s"] * fill["wall_time_s"] - n  # less its one benchmark step
     steps = full["steps"] - (fill["steps"] - 1)
-    wall = full["wall_time_s"] - fill["wall_time_s"]
+    # a binary that clocks its stages (lift_wall_time_s, final_settle_wall_time_s: from 2026-12-17) gives the
+    # lift + settle wall time directly; an older one (a baseline) only by the subtraction, noisy under load
+    staged = "lift_wall_time_s" in full and "final_settle_wall_time_s" in full
+    wall = (full["lift_wall_time_s"] + full["final_settle_wall_time_s"] if staged
+            else full["wall_time_s"] - fill["wall_time_s"])
     rec = {
         "code": label, "rep": rep, "particles": n, "dt_s": full["dt_s"],
         "lift_time_s": full["lift_time_s"], "final_settle_time_s": full["final_settle_time_s"],
         "final_settled": full.get("final_settled"),
         "lift_settle_steps": steps, "lift_settle_particle_steps": ps_full - ps_fill,
-        "lift_settle_wall_s": wall, "lift_settle_particle_steps_per_s": (ps_full - ps_fill) / wall,
+        "lift_settle_wall_s": wall, "lift_settle_wall_from": "stage clocks" if staged else "subtraction", "lift_settle_particle_steps_per_s": (ps_full - ps_fill) / wall,
         "lift_settle_cpu_s": tf["cpu_s"] - tb["cpu_s"],
         "lift_settle_particle_steps_per_cpu_s": (ps_full - ps_fill) / (tf["cpu_s"] - tb["cpu_s"]),
         "fill_wall_s": fill["wall_time_s"], "fill_particle_steps": ps_fill,
@@ -88,7 +93,7 @@ else:
         "presettle_steps": pre["steps"], "presettle_wall_s": pre["loop_s"],
         "lift_steps": lift["steps"], "settle_steps": settle["steps"],
         "lift_settle_steps": lift["steps"] + settle["steps"], "lift_settle_particle_steps": ps,
-        "lift_settle_wall_s": wall, "lift_settle_particle_steps_per_s": ps / wall,
+        "lift_settle_wall_s": wall, "lift_settle_wall_from": "stage clocks" if staged else "subtraction", "lift_settle_particle_steps_per_s": ps / wall,
         "lift_settle_cpu_s": cpu, "lift_settle_particle_steps_per_cpu_s": ps / cpu if cpu else None,
         "lift_wall_s": lift["loop_s"], "settle_wall_s": settle["loop_s"],
         "particles_end": settle["atoms_end"], "carried": log["printed"].get("carried"),

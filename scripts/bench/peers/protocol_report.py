@@ -103,13 +103,15 @@ L.append(f"**Case** (the same in every code, but for the differences listed belo
          f"test). The peers read the packing at rest and settle it untimed for {case['presettle_s']:g} s first.")
 L.append("")
 L.append(f"Timed: the lift + the final settle, one core each, {meta['reps']} rounds run interleaved "
-         f"({', '.join(codes)}, ...). soildem: wall_time_s of the whole run minus that of the same run stopped after "
-         f"its fill (--benchmark-steps 1; the fill is deterministic, the same packing in both: checked); peers: the "
+         f"({', '.join(codes)}, ...). soildem: its own clocks of the lift and the final settle (lift_wall_time_s + "
+         f"final_settle_wall_time_s), or for a binary older than those, wall_time_s of the whole run minus that of "
+         f"the same run stopped after its fill; the particle-steps always by that subtraction (--benchmark-steps 1; "
+         f"the fill is deterministic, the same packing in both: checked); peers: the "
          f"sum of the lift's and the settle's 'Loop time'. particle-steps = the particles alive summed over the steps "
          f"(soildem's count; the peers' thermo atom counts every 1000 steps, trapezoid). CPU-seconds (less sensitive "
          f"to a shared machine's load, not to a busy hyperthread sibling): soildem the two processes' user + system "
          f"time's difference, LAMMPS each loop's time x its '% CPU use'; LIGGGHTS reports none. On a loaded machine "
-         f"the subtraction is the weak point: a burst of load in one of soildem's two runs moves the difference "
+         f"a subtracted wall time is the weak point: a burst of load in one of soildem's two runs moves the difference "
          f"(see the min – max and the load table).")
 L.append("")
 L.append("| code | rounds | particles start → end (median) | lift steps | settle steps | wall time to the angle [s], median (min – max) | particle-steps/s, median (min – max) | particle-steps per CPU-second, median | angle_height [deg] per round | peak RSS [MB] |")
