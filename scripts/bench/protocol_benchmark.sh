@@ -218,6 +218,6 @@ jq -n --arg date "$(date -u +%Y-%m-%dT%H:%MZ)" --arg machine "$(lscpu | sed -n '
         "Lift end: soildem and LAMMPS by soildem'"'"'s test (bottom 5 mm above the highest top, nothing inside, tested every simulated millisecond; LAMMPS fix halt), LIGGGHTS for soildem'"'"'s lift time (no fix halt in 3.8). LIGGGHTS re-creates its mesh wall fix without the tube after the lift (one mesh wall fix only), restarting the base contacts'"'"' histories.",
         "Final settle: soildem stops when the heap is steady (repose/settle.hpp); the peers run soildem'"'"'s final-settle time. The settle'"'"'s measurements (soildem: H and the profile every 10 ms) are in soildem'"'"'s time; the peers print thermo every 1000 steps.",
         "Floor: soildem removes particles below z = -15 mm each step; the peers lose them when they leave the box (z < -15 mm or |x|, |y| > 0.1 m) at a neighbour rebuild.",
-        "Time: soildem'"'"'s wall time is its own clock of the run (set-up, stages, measurements, not the HDF5 output) less that of the fill-only run; the peers'"'"' is Loop time, which leaves out their set-up and output."
+        "Time: soildem'"'"'s wall time is its own clock of the lift and the final settle, per-millisecond checks and heap measurements included (a binary older than those clocks: its whole run less the fill-only run); the peers'"'"' is Loop time, which leaves out their set-up and output."
       ]}' > "$raw/meta.json"
 report

@@ -93,7 +93,7 @@ else:
         "presettle_steps": pre["steps"], "presettle_wall_s": pre["loop_s"],
         "lift_steps": lift["steps"], "settle_steps": settle["steps"],
         "lift_settle_steps": lift["steps"] + settle["steps"], "lift_settle_particle_steps": ps,
-        "lift_settle_wall_s": wall, "lift_settle_wall_from": "stage clocks" if staged else "subtraction", "lift_settle_particle_steps_per_s": ps / wall,
+        "lift_settle_wall_s": wall, "lift_settle_wall_from": "Loop time", "lift_settle_particle_steps_per_s": ps / wall,
         "lift_settle_cpu_s": cpu, "lift_settle_particle_steps_per_cpu_s": ps / cpu if cpu else None,
         "lift_wall_s": lift["loop_s"], "settle_wall_s": settle["loop_s"],
         "particles_end": settle["atoms_end"], "carried": log["printed"].get("carried"),
