@@ -16,6 +16,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace soildem::cli {
 
@@ -25,7 +26,7 @@ struct ReposeOptions {
     std::string combo, config, out = "repose.h5", png;
     std::string rolling, dump_fill, fill;
     long benchmark_steps = -1;
-    unsigned long seed = 1;
+    std::optional<unsigned long> seed;  ///< --seed; absent: the configuration file's seed (default 1)
     int threads = -1;
     double rolling_friction = -1;
     bool json = false, quiet = false, no_png = false, check = false, allow_long = false;
@@ -67,7 +68,7 @@ void run(const ReposeOptions& o) {
         for (InteractionSpec* s : {&cfg.particle_particle, &cfg.particle_cylinder, &cfg.particle_base})
             s->rolling_friction = o.rolling_friction;
     if (!o.fill.empty()) cfg.protocol.fill = parse_fill_method(o.fill);
-    cfg.seed = o.seed;
+    if (o.seed) cfg.seed = *o.seed;
     if (o.threads >= 0) cfg.numerics.threads = o.threads;
     if (o.benchmark_steps >= 0) cfg.numerics.benchmark_steps = o.benchmark_steps;
     if (o.allow_long) cfg.numerics.max_steps = std::numeric_limits<double>::max();
@@ -131,7 +132,7 @@ void add_repose_command(CLI::App& app) {
         "repose", "Lifted-cylinder angle-of-repose test (cylinder 50 x 60 mm on a 130 mm base, 5 mm spheres, lift 0.1 m/s)");
     cmd->add_option("--combo", opts->combo, "combination: paper name (HSD-coulomb-JKR) or id (3.2.3); default HSD-linear-linear");
     cmd->add_option("--config", opts->config, "JSON parameter file (see soils/scenarios/)");
-    cmd->add_option("--seed", opts->seed, "random seed of the fill")->capture_default_str();
+    cmd->add_option("--seed", opts->seed, "random seed of the fill (default: the --config file's seed, else 1)");
     cmd->add_option("--out", opts->out, "HDF5 result file (an .xdmf and a .png are written beside it)")->capture_default_str();
     cmd->add_option("--png", opts->png, "heap picture (default: --out with .png)");
     cmd->add_flag("--no-png", opts->no_png, "do not draw the heap picture");

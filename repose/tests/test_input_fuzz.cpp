@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -195,3 +196,27 @@ BOOST_AUTO_TEST_CASE(whole_files) {
         }
     }
 }
+
+BOOST_AUTO_TEST_CASE(a_configuration_files_seed_is_the_runs_seed) {
+    // A run file's parameters, given back with --config, must redo that run: the file's seed is used unless
+    // --seed is given (it was once always overwritten by --seed's default 1). The fill's dumped packing of the
+    // reduced case after `"seed": 2` equals that of --seed 2 byte for byte and differs from seed 1's.
+    const fs::path file = kDir / "seeded.json";
+    std::ofstream(file) << R"({"seed": 2, "geometry": {"cylinder_diameter": 0.025, "cylinder_height": 0.03,)"
+                        << R"( "base_diameter": 0.065}, "protocol": {"fill_height": 0.03, "lift_max_height": 0.06}})";
+    auto fill = [&](const std::vector<std::string>& extra, const std::string& name) {
+        std::vector<std::string> args{"repose", "--config", file.string(), "--combo", "HSD-coulomb-linear", "--benchmark-steps",
+                                      "1", "--quiet", "--no-png", "--out", (kDir / (name + ".h5")).string(), "--dump-fill",
+                                      (kDir / (name + ".txt")).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const Answer a = run(args);
+        BOOST_TEST_REQUIRE(a.code == 0, a.err);
+        std::ifstream in(kDir / (name + ".txt"));
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string from_file = fill({}, "file"), given = fill({"--seed", "2"}, "two"), one = fill({"--seed", "1"}, "one");
+    BOOST_TEST(!from_file.empty());
+    BOOST_TEST((from_file == given));
+    BOOST_TEST((from_file != one));
+}
+
