@@ -1,5 +1,6 @@
 #include "measured.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -75,7 +76,12 @@ SeedStatistics seed_statistics(const std::vector<double>& a) {
     SeedStatistics s;
     s.n = a.size();
     if (a.empty()) return s;
-    for (double x : a) s.mean += x;
+    s.min = s.max = a.front();
+    for (double x : a) {
+        s.mean += x;
+        s.min = std::min(s.min, x);
+        s.max = std::max(s.max, x);
+    }
     s.mean /= static_cast<double>(a.size());
     if (a.size() > 1) {
         double ss = 0;

@@ -34,10 +34,11 @@ struct Match {
     bool fits_strict = false;   ///< inside_range
 };
 
-/// Mean and sample standard deviation of a set of seeds' angles.
+/// Mean, sample standard deviation and range of a set of seeds' angles.
 struct SeedStatistics {
     double mean = 0, stddev = 0;
     std::size_t n = 0;
+    double min = 0, max = 0;  ///< the smallest and largest seed (0 when there is none)
 };
 SeedStatistics seed_statistics(const std::vector<double>& angles_deg);
 

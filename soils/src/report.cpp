@@ -82,7 +82,9 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
             c.table1 = table1;
             std::vector<double> h, f, apex, phi, q6, n, formed, intact;
             unsigned long first_seed = ~0ul;
+            std::vector<std::pair<unsigned long, std::string>> seeds;
             for (const nlohmann::json* r : list) {
+                seeds.emplace_back(r->value("seed", 0ul), r->value("stem", std::string()));
                 if (r->value("seed", 0ul) < first_seed) {
                     first_seed = r->value("seed", 0ul);
                     c.first_stem = r->value("stem", std::string());
@@ -118,6 +120,8 @@ std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) 
                 }
                 c.wall_time_s += res["wall_time_s"].get<double>();
             }
+            std::sort(seeds.begin(), seeds.end());
+            for (const auto& seed : seeds) c.stems.push_back(seed.second);
             c.height = seed_statistics(h);
             c.fit = seed_statistics(f);
             c.apex = seed_statistics(apex);

@@ -48,6 +48,7 @@ struct CombinationAngles {
     double fill_peak_overlap = 0;  ///< largest impact overlap / radius over the seeds' fills
     double wall_time_s = 0;      ///< summed over seeds
     std::string first_stem;      ///< the run file stem of the lowest seed (its picture goes into the heap grid)
+    std::vector<std::string> stems;  ///< every seed's run file stem (runs/STEM.json), in seed order
     bool table1 = false;         ///< one of the nine combinations of Table 1 not in Table 2 (no paper values)
     std::string law_parameters;  ///< the cohesion law's fields in the lowest seed's run ("work_of_adhesion = 9.5
                                  ///< J/m^2, ..."; parameter_summary), "" when the runs do not store parameters
