@@ -16,7 +16,7 @@ void add_force_curve_command(CLI::App&);  ///< `soildem force-curve`: F(s) / F_t
 void add_repose_command(CLI::App&);       ///< `soildem repose` (cli/repose_command.cpp; needs SOILDEM_HAVE_REPOSE)
 void add_sweep_command(CLI::App&);        ///< `soildem sweep` (cli/sweep_command.cpp; needs SOILDEM_HAVE_REPOSE)
 void add_calibrate_command(CLI::App&);    ///< `soildem calibrate` (cli/calibrate_command.cpp)
-void add_report_command(CLI::App&);       ///< `soildem report` and `soildem reproduce` (cli/report_command.cpp)
+void add_report_command(CLI::App&);       ///< `soildem report`, `soildem reproduce`, `soildem claims` (cli/report_command.cpp)
 void add_compare_command(CLI::App&);      ///< `soildem compare OLD NEW` (cli/compare_command.cpp)
 void add_diagnose_command(CLI::App&);     ///< `soildem diagnose` and `soildem synthesize` (cli/diagnose_command.cpp)
 

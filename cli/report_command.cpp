@@ -1,14 +1,17 @@
 // `soildem report`: tables, accuracy and figures from a sweep's results;
-// `soildem reproduce`: both scenarios swept and reported into paper/ (the study's main job).
+// `soildem reproduce`: both scenarios swept and reported into paper/ (the study's main job);
+// `soildem claims`: the claims ledger (CLAIMS.md, CLAIMS.json) over every scenario of a study folder.
 #ifdef SOILDEM_HAVE_REPOSE
 
 #include "commands.hpp"
 #include "common.hpp"
 
 #include "soils/src/calibrate.hpp"
+#include "soils/src/claims.hpp"
 #include "soils/src/recommend.hpp"
 #include "soils/src/report.hpp"
 #include "soils/src/sweep.hpp"
+#include "repose/config.hpp"
 
 #include <unistd.h>
 
@@ -69,6 +72,35 @@ std::vector<CombinationAngles> report(const ReportOptions& o, const std::string&
     return angles;
 }
 
+struct ClaimsOptions {
+    std::string study = "paper", measured = kData + "table4_measured.csv", paper = kData + "table5_paper_angles.csv",
+                paper6 = kData + "table6_paper_recommendation.csv";
+    bool json = false;
+};
+
+/// A path as the ledger prints it: relative to the source tree when inside it (the committed file names no machine).
+std::string as_printed(const std::string& path) {
+    const std::string root = std::string(SOILDEM_SOURCE_DIR) + "/";
+    return path.rfind(root, 0) == 0 ? path.substr(root.size()) : path;
+}
+
+/// Writes STUDY/CLAIMS.md and STUDY/CLAIMS.json from every scenario of the study; returns the ledger.
+json claims(const ClaimsOptions& o, const std::string& command) {
+    LedgerInfo info{command,
+                    {{"Table 4", as_printed(o.measured)}, {"Table 5", as_printed(o.paper)}, {"Table 6", as_printed(o.paper6)}},
+                    read_study(o.study)};
+    if (info.scenarios.empty())
+        throw InvalidParameter("study = '" + o.study + "' holds no scenario (expected subfolders with sweep/runs/*.json)");
+    const Geometry g;  // the paper's device: 60 mm cylinder, D = 130 mm
+    const PaperTables paper{read_measured(o.measured), read_paper_table5(o.paper), read_paper_table6(o.paper6),
+                            g.cylinder_height, g.base_diameter};
+    const auto ledger = evaluate_claims(paper, info.scenarios);
+    write_claims(o.study, ledger, info);
+    std::fprintf(stderr, "claims: %zu claims over %zu scenarios -> %s/CLAIMS.md\n", ledger.size(), info.scenarios.size(),
+                 o.study.c_str());
+    return claims_json(ledger, info);
+}
+
 struct ReproduceOptions {
     std::string out = "paper";
     int seeds = 5, jobs = 2;
@@ -89,6 +121,28 @@ void add_report_command(CLI::App& app) {
     cmd->add_flag("--recommendations-only", o->recommendations_only,
                   "write only RECOMMENDATIONS.md, recommendations.csv and .json (match probabilities per measured cell)");
     cmd->callback([o] { report(*o, "soildem report --sweep " + o->sweep + " --out " + o->out, 0); });
+
+    auto c = std::make_shared<ClaimsOptions>();
+    CLI::App* cl = app.add_subcommand("claims", "The claims ledger: every claim of the paper's results, Table 5, Table 6 and "
+                                                "conclusions with its verdict per scenario (STUDY/CLAIMS.md, CLAIMS.json)");
+    cl->add_option("--study", c->study, "the study folder (one subfolder per scenario, each with sweep/runs/)")->capture_default_str();
+    cl->add_option("--measured", c->measured, "measured cells (Table 4 format)")->capture_default_str();
+    cl->add_option("--paper", c->paper, "the paper's Table 5")->capture_default_str();
+    cl->add_option("--paper-table6", c->paper6, "the paper's Table 6")->capture_default_str();
+    cl->add_flag("--json", c->json, "print the ledger (CLAIMS.json) on stdout");
+    cl->callback([c] {
+        const json ledger = claims(*c, "soildem claims --study " + c->study);
+        if (c->json) {
+            print_json(ledger);
+            return;
+        }
+        for (const auto& claim : ledger["claims"]) {
+            std::printf("%-9s", claim["id"].get<std::string>().c_str());
+            for (const auto& column : claim["verdicts"].items())
+                std::printf("  %s: %s", column.key().c_str(), column.value()["verdict"].get<std::string>().c_str());
+            std::printf("\n");
+        }
+    });
 
     auto r = std::make_shared<ReproduceOptions>();
     CLI::App* rep = app.add_subcommand("reproduce", "Sweep both scenarios (soils/scenarios/; the 17 and the nine of Table 1 not in Table 2) and write their reports into paper/");
@@ -162,6 +216,9 @@ void add_report_command(CLI::App& app) {
             write_calibration(r->out + "/" + scenario, curves, read_measured(kData + "table4_measured.csv"),
                               "soils/scenarios/" + scenario + ".json", wall);
         }
+        ClaimsOptions co;  // the ledger over both scenarios, at the study's top
+        co.study = r->out;
+        claims(co, "soildem claims --study " + r->out);
         std::fprintf(stderr, "reproduce: done in %.0f s\n",
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     });

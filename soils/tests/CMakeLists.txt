@@ -12,3 +12,5 @@ soildem_boost_test(TARGET test_kill_resume NAME soils_kill_resume SOURCE test_ki
                    LIBS nlohmann_json::nlohmann_json LABEL soils TIMEOUT 180 BINARY)
 soildem_boost_test(TARGET test_recommend NAME soils_recommend SOURCE test_recommend.cpp LIBS soildem_soils
                    LABEL soils TIMEOUT 60)
+# The claims ledger's rules on hand-made seeds (no simulation)
+soildem_boost_test(TARGET test_claims NAME soils_claims SOURCE test_claims.cpp LIBS soildem_soils LABEL soils TIMEOUT 30)
