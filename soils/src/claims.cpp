@@ -172,6 +172,10 @@ json angle_json(const Column& col, const std::string& id) {
     return {{"id", id}, {"table5_min_deg", e.lo}, {"table5_max_deg", e.hi}};
 }
 
+std::string span(double worst, double best) {  // "0.745–0.922", or one number when the two print alike
+    return fixed(worst, 3) == fixed(best, 3) ? fixed(worst, 3) : fixed(worst, 3) + "–" + fixed(best, 3);
+}
+
 /// Rule FIT for one combination in one cell, with its numbers.
 Finding fit(const Column& col, const std::string& id, const MeasuredCell& cell) {
     Finding f;
@@ -184,12 +188,13 @@ Finding fit(const Column& col, const std::string& id, const MeasuredCell& cell) 
     f.verdict = fits(e, cell);
     f.numbers = id + " in " + cell_name(cell) + " (measured " + fixed(cell.angle_min_deg) + "–" + fixed(cell.angle_max_deg) +
                 ", mean " + fixed(cell.angle_mean_deg, 2) + "): ";
-    f.data = {{"cell", cell_name(cell)}, {"angle", angle_json(col, id)}, {"accuracy_min", worst}, {"accuracy_max", best}};
+    f.data = {{"cell", cell_name(cell)}, {"moisture_band", cell.moisture_band}, {"angle", angle_json(col, id)},
+              {"accuracy_min", worst}, {"accuracy_max", best}, {"column", e.column}};
     if (e.column) {
         f.numbers += "a column, not a heap (" + angle_text(col, id) + ")";
         return f;
     }
-    f.numbers += "A " + fixed(worst, 3) + "–" + fixed(best, 3) + " over " + angle_text(col, id);
+    f.numbers += "A " + span(worst, best) + " over " + angle_text(col, id);
     if (col.runs) {
         const double p = match_probability(col.seeds.at(id)->height, cell.angle_min_deg, cell.angle_max_deg);
         f.numbers += ", P(one more seed inside the measured range) " + fixed(p, 2);
@@ -332,7 +337,16 @@ std::vector<Claim> evaluate_claims(const PaperTables& paper, const std::vector<S
             for (std::size_t k = 0; k < rows.size(); ++k)
                 if (keep(rows[k].first, rows[k].second)) {
                     Finding f = table6[k].columns[j].second;
-                    f.numbers = table6[k].id + " (" + rows[k].first + ", " + rows[k].second + ")";
+                    std::vector<std::string> per_cell;  // the row's cells in one line each: band and A (its own section has the rest)
+                    for (const auto& part : f.data.value("parts", json::array())) {
+                        const json& d = part["data"];
+                        if (!d.contains("accuracy_min")) continue;
+                        per_cell.push_back(d["moisture_band"].get<std::string>() + " % " +
+                                           (d["column"].get<bool>() ? std::string("a column")
+                                                                    : "A " + span(d["accuracy_min"].get<double>(), d["accuracy_max"].get<double>())));
+                    }
+                    f.numbers = "[" + table6[k].id + "](#" + anchor(table6[k].id) + ") (" + rows[k].first + ", " + rows[k].second +
+                                (per_cell.empty() ? "" : ": " + join(per_cell, "; ")) + ")";
                     parts.push_back(f);
                 }
             c.columns.emplace_back(b.columns[j].name, combine(all_of, parts));
@@ -504,8 +518,8 @@ std::vector<Claim> evaluate_claims(const PaperTables& paper, const std::vector<S
     b.add("17", "Table 5 against the test's geometry",
           "3.3.3 (HSD–Mindlin–JKR) gives 43.9–51.8° in this test (60 mm fill, D = 130 mm)",
           "paper's own tables: contradicted if the printed angle exceeds " + reach_text +
-              ", the most a heap no taller than its fill gives; scenarios: rule TABLE 5 for 3.3.3, and every seed's angle "
-              "(all combinations) is set against that bound",
+              ", the most a heap no taller than its fill gives; scenarios: rule TABLE 5 for 3.3.3 (beside it, the highest seed of "
+              "all combinations against that bound)",
           [&](const Column& col) -> std::optional<Finding> {
               if (!p333) return not_decidable("Table 5 has no 3.3.3");
               if (b.is_paper(col)) {
@@ -531,8 +545,8 @@ std::vector<Claim> evaluate_claims(const PaperTables& paper, const std::vector<S
               const auto [se2, predictive] = table5_half_widths(c.height);
               return Finding{agrees_with_table5(c.height, *p333),
                              seeds_text(c) + ", 95 % predictive " + fixed(c.height.mean - predictive) + "–" +
-                                 fixed(c.height.mean + predictive) + "°; highest seed of all combinations " + fixed(highest) + "° (" +
-                                 where + "), " + (highest <= reach ? "within" : "above") + " the bound " + fixed(reach) + "°",
+                                 fixed(c.height.mean + predictive) + "°; highest seed of all combinations " + fixed(highest, 2) + "° (" +
+                                 where + "), " + (highest <= reach ? "within" : "above") + " the bound " + fixed(reach, 2) + "°",
                              {{"angle", seeds_json(c, col.runs->runs_dir)}, {"highest_seed_deg", highest}, {"highest_seed_id", where},
                               {"reach_deg", reach}}};
           });
