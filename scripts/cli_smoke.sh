@@ -85,7 +85,7 @@ fi
 if "$soildem" compare --help >/dev/null 2>&1; then
   check "compare refuses a folder without runs" refused "OLD = '$tmp/none' holds no run results" compare "$tmp/none" "$tmp/none"
 fi
-check "repose refuses an unknown fill method" refused "protocol.fill = 'sand' is not a fill method (allowed: pour, layers)" repose --fill sand --out "$tmp/r.h5"
+check "repose refuses an unknown fill method" refused "protocol.fill = 'sand' is not a fill method (allowed: pour, layers, lattice)" repose --fill sand --out "$tmp/r.h5"
 check "repose refuses a pour rate of 0 by name" refused "protocol.pour_rate = 0" repose --config <(echo '{"protocol": {"pour_rate": 0}}') --out "$tmp/r.h5"
 check "no half-written repose output" test ! -e "$tmp/r.h5"
 check "collide takes every parameter row as a flag" "$soildem" collide --normal LSD --added-force-fraction 0.5 --added-adhesive-distance 1e-4 --speed 0.01 --json
