@@ -80,11 +80,8 @@ public:
     long steps() const { return steps_; }
     long rebuilds() const { return rebuilds_; }
     std::size_t pairs() const { return pair_i_.size(); }
-    std::size_t contacts() const {
-        std::size_t n = 0;
-        for (char a : active_) n += a != 0;
-        return n;
-    }
+    /// Pairs exerting a force at the last force evaluation.
+    std::size_t contacts() const { return contacts_; }
     /// Particles below this height are removed and counted as spilled.
     void set_floor(double z) { floor_ = z; }
     std::size_t spilled() const { return spilled_; }
@@ -210,7 +207,6 @@ public:
         pair_j_.resize(kept);
         hist_.resize(kept);
         reach_.resize(kept);
-        active_.resize(kept);
         p_ = std::move(q);
         cyl_hist_ = std::move(cyl);
         base_hist_ = std::move(base);
@@ -342,7 +338,6 @@ private:
         pair_j_ = std::move(new_j);
         hist_ = std::move(new_hist);
         reach_ = std::move(new_reach);
-        active_.assign(pair_i_.size(), 0);
     }
 
     // ---- forces ---------------------------------------------------------------------------------------
@@ -472,9 +467,11 @@ private:
             p_.torque[i].setZero();
         }
         double worst = 0, impact = 0;
+        contacts_ = 0;
         auto gather = [&](std::ptrdiff_t k, const Slot& s) {  // fixed pair order: the sums are deterministic
             impact = std::max(impact, s.impact_speed);
             if (!s.active) return;
+            ++contacts_;
             const int i = pair_i_[k], j = pair_j_[k];
             p_.f[i] += s.force;
             p_.f[j] -= s.force;
@@ -487,16 +484,12 @@ private:
                 Slot s;
                 pair_contact(static_cast<std::size_t>(k), s);
                 gather(k, s);
-                active_[k] = s.active;  // contacts() counts them
             }
         } else {  // the slots (88 bytes a pair) exist only for a run on several threads
             slot_.resize(pair_i_.size());
 #pragma omp parallel for schedule(static)
             for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k), slot_[k]);
-            for (std::ptrdiff_t k = 0; k < m; ++k) {
-                gather(k, slot_[k]);
-                active_[k] = slot_[k].active;
-            }
+            for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
         // cheap bounds first: most particles are nowhere near a wall
@@ -554,8 +547,9 @@ private:
 
     std::vector<int> pair_i_, pair_j_;
     std::vector<History> hist_;
-    std::vector<char> reach_, active_;  // per pair: within reach last step; exerting a force now
-    std::vector<Slot> slot_;              // several threads only: each pair's force, gathered in pair order
+    std::vector<char> reach_;   // per pair: within reach at the last step
+    std::vector<Slot> slot_;    // several threads only: each pair's force, gathered in pair order
+    std::size_t contacts_ = 0;
     std::vector<Vec3> x_at_build_;
     std::vector<History> cyl_hist_, base_hist_;
     std::vector<char> cyl_reach_, base_reach_;

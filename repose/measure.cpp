@@ -121,7 +121,7 @@ HeapMeasurement measure_heap(const std::vector<Vec3>& position, const std::vecto
             }
         }
     }
-    m.angle_height_deg = deg(std::atan(2 * m.height / g.base_diameter));
+    m.angle_height_deg = height_method_angle_deg(m.height, g.base_diameter);
     m.reached_base_edge = spilled > 0 || outermost > base_r - d;
     m.outside_footprint_fraction = position.empty() ? 0 : static_cast<double>(outside) / position.size();
 
@@ -172,7 +172,7 @@ HeapMeasurement measure_heap(const std::vector<Vec3>& position, const std::vecto
     const auto [apex, apex_sd] = mean_sd(intercepts);
     m.apex_height = apex;
     m.apex_height_stderr = intercepts.size() > 1 ? apex_sd / std::sqrt(static_cast<double>(intercepts.size())) : kNaN;
-    m.angle_apex_deg = deg(std::atan(2 * apex / g.base_diameter));
+    m.angle_apex_deg = height_method_angle_deg(apex, g.base_diameter);
     const double c = std::cos(std::atan(2 * apex / g.base_diameter));
     m.angle_apex_stderr_deg = deg(2 * m.apex_height_stderr / g.base_diameter * c * c);
 
@@ -300,6 +300,10 @@ PackingMeasurement measure_packing(const std::vector<Vec3>& position, const std:
     p.interior_bonds = bonds.size();
     p.order_q6 = order_q6(bonds);
     return p;
+}
+
+double height_method_angle_deg(double height_m, double base_diameter_m) {
+    return std::atan(2 * height_m / base_diameter_m) * 180 / M_PI;
 }
 
 }  // namespace soildem

@@ -76,6 +76,9 @@ struct HeapMeasurement {
     std::vector<double> profile_mean, profile_sd;  ///< azimuth-averaged surface and its spread over sectors [m]
 };
 
+/// The paper's angle of repose by the height method, phi = arctan(2H/D) [deg].
+double height_method_angle_deg(double height_m, double base_diameter_m);
+
 struct HeapGeometry {
     double base_diameter = 0.13, particle_diameter = 5e-3, fill_height = 60e-3, cylinder_diameter = 50e-3;
 };

@@ -42,8 +42,6 @@ AngleEstimate estimate(const CombinationAngles& c) {
 
 AngleEstimate estimate(const PaperAngle& p) { return {p.min_deg, p.max_deg, 0.5 * (p.min_deg + p.max_deg), false}; }
 
-double accuracy(double phi, const MeasuredCell& c) { return 1 - std::abs(phi - c.angle_mean_deg) / c.angle_mean_deg; }
-
 std::pair<double, double> accuracy_span(const AngleEstimate& e, const MeasuredCell& c) {
     const double nearest = std::clamp(c.angle_mean_deg, e.lo, e.hi);
     const double farthest = c.angle_mean_deg - e.lo > e.hi - c.angle_mean_deg ? e.lo : e.hi;
@@ -101,7 +99,6 @@ Verdict agrees_with_table5(const SeedStatistics& s, const PaperAngle& p) {
     return Verdict::not_decidable;
 }
 
-double height_method_angle_deg(double h, double d) { return std::atan(2 * h / d) * 180 / M_PI; }
 double heap_height_for(double phi, double d) { return d * std::tan(phi * M_PI / 180) / 2; }
 double base_diameter_for(double phi, double h) { return 2 * h / std::tan(phi * M_PI / 180); }
 

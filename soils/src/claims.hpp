@@ -26,6 +26,7 @@
 #pragma once
 
 #include "measured.hpp"
+#include "repose/measure.hpp"  // height_method_angle_deg
 #include "report.hpp"
 
 #include <nlohmann/json.hpp>
@@ -51,8 +52,6 @@ struct AngleEstimate {
 AngleEstimate estimate(const CombinationAngles&);  ///< n < 2: the interval is unbounded (nothing decided)
 AngleEstimate estimate(const PaperAngle&);
 
-/// A = 1 − |φ − mean| / mean of the cell.
-double accuracy(double phi_deg, const MeasuredCell&);
 /// The smallest and the largest A over the estimate's interval.
 std::pair<double, double> accuracy_span(const AngleEstimate&, const MeasuredCell&);
 
@@ -66,8 +65,8 @@ Verdict at_most(const std::vector<AngleEstimate>&, double bound_deg);
 /// Rule TABLE 5 (needs n >= 2 seeds with a spread, else the two intervals are the mean itself).
 Verdict agrees_with_table5(const SeedStatistics& seeds, const PaperAngle&);
 
-/// The lifted-cylinder test's geometry: φ = arctan(2H/D); a heap is at most as tall as the fill.
-double height_method_angle_deg(double height_m, double base_diameter_m);
+/// The lifted-cylinder test's geometry: φ = arctan(2H/D) (height_method_angle_deg, repose/measure.hpp); a heap is at
+/// most as tall as the fill.
 double heap_height_for(double phi_deg, double base_diameter_m);     ///< H = D tan φ / 2
 double base_diameter_for(double phi_deg, double height_m);         ///< D = 2 H / tan φ
 

@@ -91,10 +91,12 @@ SeedStatistics seed_statistics(const std::vector<double>& a) {
     return s;
 }
 
+double accuracy(double phi_deg, const MeasuredCell& cell) { return 1 - std::abs(phi_deg - cell.angle_mean_deg) / cell.angle_mean_deg; }
+
 Match match(const SeedStatistics& sim, const MeasuredCell& cell, double paper_threshold) {
     Match m;
     const double diff = sim.mean - cell.angle_mean_deg;
-    m.accuracy = 1 - std::abs(diff) / cell.angle_mean_deg;
+    m.accuracy = accuracy(sim.mean, cell);
     m.inside_range = sim.mean >= cell.angle_min_deg && sim.mean <= cell.angle_max_deg;
     m.z_seeds = sim.stddev > 0 ? diff / sim.stddev : (diff == 0 ? 0 : std::copysign(std::numeric_limits<double>::infinity(), diff));
     m.fits_paper = m.accuracy >= paper_threshold;

@@ -42,6 +42,9 @@ struct SeedStatistics {
 };
 SeedStatistics seed_statistics(const std::vector<double>& angles_deg);
 
+/// A = 1 - |phi - mean| / mean of the cell: the paper's "accuracy", read (its 85 % criterion is A >= 0.85).
+double accuracy(double phi_deg, const MeasuredCell& cell);
+
 Match match(const SeedStatistics& simulated, const MeasuredCell& cell, double paper_threshold = 0.85);
 
 }  // namespace soildem

@@ -414,7 +414,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
             if (std::find(confirmed.begin(), confirmed.end(), id) != confirmed.end() || !ours_by_id.count(id)) continue;
             const CombinationAngles& c = *ours_by_id[id];
             const Match m = judge(c, cell);
-            const double phi_p = paper_phi(id), a_p = 1 - std::abs(phi_p - cell.angle_mean_deg) / cell.angle_mean_deg;
+            const double phi_p = paper_phi(id), a_p = accuracy(phi_p, cell);
             const double gap = c.height.mean - cell.angle_mean_deg;
             std::string reason;
             if (!c.all_heaps()) reason = "a column, not a heap, in " + std::to_string(c.collapsed_not) + " of " + std::to_string(c.height.n) + " seeds";
@@ -432,7 +432,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
         int k = 0;
         for (const auto& id : fits_paper[n]) {
             if (std::find(paper_ids.begin(), paper_ids.end(), id) != paper_ids.end() || !ours_by_id.count(id)) continue;
-            const double phi_p = paper_phi(id), a_p = 1 - std::abs(phi_p - cell.angle_mean_deg) / cell.angle_mean_deg;
+            const double phi_p = paper_phi(id), a_p = accuracy(phi_p, cell);
             more += (more.empty() ? "" : ", ") + id + " " + fixed(ours_by_id[id]->height.mean) + "° (A " +
                     fixed(judge(*ours_by_id[id], cell).accuracy, 2) + "; paper's " + fixed(phi_p) + "° → " + fixed(a_p, 2) + ")";
             ++k;
