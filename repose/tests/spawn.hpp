@@ -27,13 +27,13 @@ struct Answer {
     double seconds = 0;
 };
 
-/// Runs `binary args...` with stdout to /dev/null and stderr to `err_file`; after `limit` seconds it is sent
-/// SIGKILL (code 124 when `limit_is_failure`, else 128 + 9: a kill the caller planned).
+/// Runs `binary args...` with stdout to `out_file` (default /dev/null) and stderr to `err_file`; after `limit`
+/// seconds it is sent SIGKILL (code 124 when `limit_is_failure`, else 128 + 9: a kill the caller planned).
 inline Answer spawn(const std::string& binary, const std::vector<std::string>& args, const std::filesystem::path& err_file,
-                    double limit = 5, bool limit_is_failure = true) {
+                    double limit = 5, bool limit_is_failure = true, const std::filesystem::path& out_file = "/dev/null") {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     std::vector<std::string> all{binary};
     all.insert(all.end(), args.begin(), args.end());

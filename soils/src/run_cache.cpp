@@ -8,17 +8,72 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 namespace soildem {
 
+namespace {
+
+/// The journal's descriptor, appending, under an exclusive flock: processes sharing a journal (two diagnoses
+/// of one folder) neither interleave their lines nor repair a line another is writing.
+struct LockedJournal {
+    int fd;
+    explicit LockedJournal(const std::string& path) : fd(::open(path.c_str(), O_RDWR | O_APPEND | O_CREAT | O_CLOEXEC, 0644)) {
+        if (fd < 0) throw std::runtime_error("cannot open the run journal " + path + ": " + std::strerror(errno));
+        while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {}
+    }
+    ~LockedJournal() { ::close(fd); }
+    void append(const std::string& text) const {
+        for (std::size_t put = 0; put < text.size();) {
+            const ssize_t n = ::write(fd, text.data() + put, text.size() - put);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) throw std::runtime_error(std::string("cannot append to the run journal: ") + std::strerror(errno));
+            put += static_cast<std::size_t>(n);
+        }
+    }
+};
+
+bool is_record(const nlohmann::json& j) { return j.is_object() && j.contains("key") && j["angle_deg"].is_number(); }
+
+}  // namespace
+
 RunCache::RunCache(std::string file) : file_(std::move(file)) {
-    if (file_.empty()) return;
-    std::ifstream in(file_);
+    if (file_.empty() || !std::filesystem::exists(file_)) return;
+    const LockedJournal journal(file_);
+    std::string text;
+    {
+        std::ifstream in(file_, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        text = s.str();
+    }
+    // A kill while a line was being written leaves it without its newline; the next line would be glued to it
+    // and lost too. A complete record that only lacks the newline gets it; anything else is cut off (that run
+    // is simply made again).
+    if (!text.empty() && text.back() != '\n') {
+        const std::size_t start = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+        if (is_record(nlohmann::json::parse(text.substr(start), nullptr, false))) {
+            journal.append("\n");
+            text += '\n';
+        } else {
+            if (::ftruncate(journal.fd, static_cast<off_t>(start)) != 0)
+                throw std::runtime_error("cannot repair the run journal " + file_ + ": " + std::strerror(errno));
+            text.resize(start);
+        }
+    }
+    std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
-        // a line cut short by a kill is not valid JSON: skip it (that run is simply made again)
         const auto j = nlohmann::json::parse(line, nullptr, false);
-        if (j.is_object() && j.contains("key") && j["angle_deg"].is_number())
-            angle_[j["key"]] = {j["angle_deg"].get<double>(), j.value("heap_state", std::string())};
+        if (is_record(j)) angle_[j["key"]] = {j["angle_deg"].get<double>(), j.value("heap_state", std::string())};
     }
 }
 
@@ -34,10 +89,8 @@ void RunCache::store(const std::string& key, double angle, const std::string& st
     std::lock_guard<std::mutex> g(lock_);
     angle_[key] = {angle, state};
     ++made_;
-    if (!file_.empty()) {  // one complete line per run, flushed: the journal survives a kill
-        std::ofstream out(file_, std::ios::app);
-        out << nlohmann::json{{"key", key}, {"angle_deg", angle}, {"heap_state", state}}.dump() << "\n";
-    }
+    if (!file_.empty())  // one complete line per run, in one write: the journal survives a kill
+        LockedJournal(file_).append(nlohmann::json{{"key", key}, {"angle_deg", angle}, {"heap_state", state}}.dump() + "\n");
 }
 
 std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache& cache, int jobs,

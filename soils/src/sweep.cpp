@@ -2,6 +2,7 @@
 
 #include "repose/output.hpp"
 #include "repose/repose.hpp"
+#include "run_lock.hpp"
 #include "run_pool.hpp"
 
 #include <algorithm>
@@ -138,24 +139,51 @@ SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& pl
     state.skipped = outcome.skipped;
     state.done = outcome.skipped;
     Serial serial;
-    run_jobs(todo.size(), jobs, [&](std::size_t t) {
-        const SweepRun& run = plan[todo[t]];
+    auto count_done = [&](const std::string& stem) {  // under serial
+        ++state.done;
+        state.last = stem;
+        state.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const double per_run = outcome.ran ? state.elapsed_s / static_cast<double>(outcome.ran) : 0.0;
+        state.eta_s = per_run * static_cast<double>(state.total - state.done);
+        if (progress) progress(state);
+    };
+    auto make = [&](std::size_t k) {
+        const SweepRun& run = plan[k];
         const ReposeConfig c = config_for(base, run);
         const ReposeResult r = run_repose(c);
         const nlohmann::json s = summary_of(c, r, run);
         serial([&] {  // Debian's HDF5 is not thread-safe: one writer at a time
             write_repose_hdf5((runs / (run.stem + ".h5")).string(), c, r);
             write_file_atomically((runs / (run.stem + ".json")).string(), s.dump(1));  // last: marks it done
-            outcome.summaries[todo[t]] = s;
+            outcome.summaries[k] = s;
             ++outcome.ran;
-            ++state.done;
-            state.last = run.stem;
-            state.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            const double per_run = state.elapsed_s / static_cast<double>(outcome.ran);
-            state.eta_s = per_run * static_cast<double>(todo.size() - outcome.ran);
-            if (progress) progress(state);
+            count_done(run.stem);
         });
+    };
+    // Run k under its lock (run_lock.hpp); false when another process holds it and `wait` is not set. With
+    // resume, a run another process finished after our first look is taken, not made again.
+    const fs::path locks = runs / ".locks";
+    fs::create_directories(locks);
+    auto attempt = [&](std::size_t k, bool wait) {
+        const RunLock lock((locks / (plan[k].stem + ".lock")).string(), wait);
+        if (!lock.held()) return false;
+        nlohmann::json found;
+        if (resume && finished(runs / (plan[k].stem + ".json"), config_for(base, plan[k]), found))
+            serial([&] {
+                outcome.summaries[k] = found;
+                ++outcome.skipped;
+                ++state.skipped;
+                count_done(plan[k].stem);
+            });
+        else make(k);
+        return true;
+    };
+    std::vector<std::size_t> busy;  // runs another process was making: waited for once ours are done
+    run_jobs(todo.size(), jobs, [&](std::size_t t) {
+        if (!attempt(todo[t], false)) serial([&] { busy.push_back(todo[t]); });
     });
+    std::sort(busy.begin(), busy.end());
+    run_jobs(busy.size(), jobs, [&](std::size_t t) { attempt(busy[t], true); });
     return outcome;
 }
 

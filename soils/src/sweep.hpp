@@ -1,7 +1,8 @@
 // A sweep: the repose test for a set of combinations x seeds, one HDF5 result and one JSON summary per run,
 // written atomically into OUT/runs/. A run whose summary exists (with the same parameters) is not run again
 // (resume); --shard I/N takes every N-th run starting at I, so a job array can split the work and the
-// folders merge by copying (file names are unique per combination and seed).
+// folders merge by copying (file names are unique per combination and seed). Each run is made under its own lock
+// (run_lock.hpp), so several processes may share one folder: with resume, each run is made once among them.
 #pragma once
 
 #include "repose/config.hpp"

@@ -1,10 +1,13 @@
-// Kill anywhere, lose nothing: `soildem sweep` and `soildem calibrate` (through the binary, its path after `--`)
+// Kill anywhere, lose nothing: `soildem sweep`, `soildem calibrate` and `soildem diagnose` (through the binary, its path after `--`)
 // on a quarter-size cylinder (~20 spheres, a fraction of a second a run) are killed with SIGKILL again and again,
 // at delays that step through the run (while runs simulate, while their files are written, between runs,
 // while the summary is written), each time resumed, until one resumed process finishes. The final outputs must
 // equal an uninterrupted run's once the timing fields are removed: the same run files, each run's JSON equal
 // but for the timing fields (repose/timing_fields.hpp: wall times, rates, threads), no temporary file left; calibrate's CSV identical and its
-// Markdown identical but for the wall-time sentence. A run file cut short is detected and redone.
+// Markdown identical but for the wall-time sentence; diagnose's CSV and figure identical, its JSON and Markdown but for
+// the runs made / reused and the wall time, and its journal holding every run exactly once. A run file cut short
+// is detected and redone; a journal line cut short is repaired. Two sweeps started at once on one folder make
+// every run once between them (a lock per run).
 #define BOOST_TEST_MODULE kill_resume
 #include <boost/test/unit_test.hpp>
 
@@ -20,6 +23,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace fs = std::filesystem;
 using soildem::test::spawn;
@@ -135,4 +139,102 @@ BOOST_AUTO_TEST_CASE(calibration_killed_anywhere_resumes_to_the_same_map) {
     const std::regex wall("wall time [0-9.]+ s");
     BOOST_TEST(std::regex_replace(slurp(a / "calibration.md"), wall, "") == std::regex_replace(slurp(b / "calibration.md"), wall, ""));
     for (const auto& n : names(b)) BOOST_TEST(n.find(".tmp") == std::string::npos, n);
+}
+
+namespace {
+
+/// The journal's records by key (each must appear once), and whether every line is a complete record.
+std::map<std::string, int> journal_keys(const fs::path& p, bool& all_valid) {
+    std::map<std::string, int> keys;
+    all_valid = true;
+    std::istringstream in(slurp(p));
+    for (std::string line; std::getline(in, line);) {
+        const auto j = nlohmann::json::parse(line, nullptr, false);
+        if (!j.is_object() || !j.contains("key")) all_valid = false;
+        else ++keys[j["key"].get<std::string>()];
+    }
+    return keys;
+}
+
+nlohmann::json without_run_counts(nlohmann::json j) {
+    for (const char* k : {"runs_made", "runs_reused", "wall_time_s"}) j.erase(k);
+    return j;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(diagnosis_killed_anywhere_resumes_to_the_same_verdict) {
+    std::ofstream(kDir / "conditions.csv") << "soil,moisture_pct,angle_deg,angle_min_deg,angle_max_deg,clay_pct\n"
+                                              "sandy loam,12,15.1,14.8,15.4,15\nsandy loam,22,16.39,15,17.58,15\n"
+                                              "heavy loam,22,32.9,30,35.8,52.5\n";
+    const std::vector<std::string> args{"diagnose", "--measured", (kDir / "conditions.csv").string(), "--baseline", "1.2.2",
+                                        "--config", (kDir / "tiny.json").string(), "--candidates", "clay_cohesion,cementation",
+                                        "--seeds", "1", "--rounds", "1", "--jobs", "2", "--quiet"};
+    const fs::path a = kDir / "diag_whole", b = kDir / "diag_killed";
+    const int kills = kill_and_resume(args, a.string(), b.string());
+    BOOST_TEST(kills >= 3);
+    BOOST_TEST(slurp(a / "diagnosis.csv") == slurp(b / "diagnosis.csv"));
+    BOOST_TEST((slurp(a / "diagnosis.png") == slurp(b / "diagnosis.png")), "the figures differ");
+    BOOST_TEST(without_run_counts(nlohmann::json::parse(slurp(a / "diagnosis.json"))) ==
+               without_run_counts(nlohmann::json::parse(slurp(b / "diagnosis.json"))));
+    const std::regex counts("[0-9]+ runs made, [0-9]+ reused, wall time [0-9.]+ s");
+    BOOST_TEST(std::regex_replace(slurp(a / "diagnosis.md"), counts, "") == std::regex_replace(slurp(b / "diagnosis.md"), counts, ""));
+    bool valid_a = false, valid_b = false;
+    const auto ka = journal_keys(a / "runs.jsonl", valid_a), kb = journal_keys(b / "runs.jsonl", valid_b);
+    BOOST_TEST(valid_b, "a journal line is not a complete record");
+    BOOST_TEST(ka.size() == kb.size());
+    for (const auto& [key, n] : kb) {
+        BOOST_CHECK_MESSAGE(n == 1, "a run journalled " << n << " times");
+        BOOST_CHECK_MESSAGE(ka.count(key), "a run the uninterrupted diagnosis did not make");
+    }
+    for (const auto& n : names(b)) BOOST_TEST(n.find(".tmp") == std::string::npos, n);
+
+    // the journal's last line cut in half (a kill mid-write): repaired, that run made again, nothing else
+    const std::string text = slurp(b / "runs.jsonl");
+    const std::size_t last = text.rfind('\n', text.size() - 2) + 1;
+    std::ofstream(b / "runs.jsonl", std::ios::trunc) << text.substr(0, last + (text.size() - last) / 2);
+    std::vector<std::string> again = args;
+    again.insert(again.end(), {"--out", b.string()});
+    const auto r = spawn(binary(), again, kDir / "err.txt", 60, true, kDir / "out.txt");
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    BOOST_TEST(slurp(kDir / "out.txt").find("(1 runs made") != std::string::npos, slurp(kDir / "out.txt"));
+    const auto kc = journal_keys(b / "runs.jsonl", valid_b);
+    BOOST_TEST(valid_b, "the cut line was not repaired");
+    BOOST_TEST((kc == kb));
+}
+
+BOOST_AUTO_TEST_CASE(two_sweeps_on_one_folder_make_each_run_once) {
+    const std::vector<std::string> sweep{"sweep", "--config", (kDir / "tiny.json").string(), "--combos", "1.2.2,3.2.3",
+                                         "--seeds", "3", "--jobs", "1", "--resume", "--json", "--out"};
+    const fs::path a = kDir / "sweep_whole", both = kDir / "sweep_shared";  // a: one process alone (the first case's)
+    if (!fs::exists(a / "runs")) {
+        auto alone = sweep;
+        alone.push_back(a.string());
+        BOOST_TEST_REQUIRE(spawn(binary(), alone, kDir / "err.txt", 60).code == 0);
+    }
+    auto shared = sweep;
+    shared.push_back(both.string());
+    soildem::test::Answer r[2];
+    std::thread first([&] { r[0] = spawn(binary(), shared, kDir / "err0.txt", 60, true, kDir / "out0.json"); });
+    r[1] = spawn(binary(), shared, kDir / "err1.txt", 60, true, kDir / "out1.json");
+    first.join();
+    std::size_t ran = 0, skipped = 0;
+    for (int k = 0; k < 2; ++k) {
+        BOOST_TEST_REQUIRE(r[k].code == 0, r[k].err);
+        const auto j = nlohmann::json::parse(slurp(kDir / ("out" + std::to_string(k) + ".json")));
+        BOOST_TEST(j["runs"].size() == 6u);  // each process reports all six
+        ran += j["ran"].get<std::size_t>();
+        skipped += j["skipped"].get<std::size_t>();
+    }
+    BOOST_TEST(ran == 6u);  // made once between them
+    BOOST_TEST(skipped == 6u);
+    int compared = 0;
+    for (const auto& n : names(a / "runs")) {
+        if (fs::path(n).extension() != ".json") continue;
+        BOOST_CHECK_MESSAGE(without_timing(nlohmann::json::parse(slurp(a / "runs" / n))) ==
+                                without_timing(nlohmann::json::parse(slurp(both / "runs" / n))),
+                            n << " differs beyond its timing fields");
+        ++compared;
+    }
+    BOOST_TEST(compared == 6);
 }
