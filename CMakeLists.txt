@@ -18,6 +18,16 @@ if(SOILDEM_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh, with CMAKE_BUILD_TYPE=Sanitize): at -O1, where
+# the sanitized dispatch over all 141 models (verification/two_body.cpp) compiles in minutes (at -O2 -g, not in 10).
+# Any finding aborts the test that made it.
+option(SOILDEM_SANITIZE "Build with -fsanitize=address,undefined (scripts/sanitize.sh)" OFF)
+if(SOILDEM_SANITIZE)
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)

@@ -93,16 +93,19 @@ TwoBodyResult run_model(const TwoBodySetup& setup) {
     r.energy_before = kinetic_energy(a) + (b ? kinetic_energy(*b) : 0);
 
     const double t_contact = estimated_contact_time(setup);
-    const double give_up = setup.duration > 0 ? setup.duration
-                           : setup.max_duration > 0 ? setup.max_duration
-                                                    : 50 * t_contact + 10 * std::abs(start.s) / std::max(std::abs(vn_before), 1e-9);
+    const double approach = 10 * std::abs(start.s) / std::max(std::abs(vn_before), 1e-9);  // the free flight, 10 times over
+    const bool timed = setup.duration > 0 || setup.max_duration > 0;
+    const double give_up = setup.duration > 0 ? setup.duration : setup.max_duration > 0 ? setup.max_duration : 50 * t_contact + approach;
     // the bodies must have a contact time to resolve, and the run must end within 1e8 steps (a run-length
     // guard against a creeping approach or a vanishing dt)
     if (!(t_contact > 0 && std::isfinite(t_contact)))
         throw InvalidParameter("young = " + format_value(a.material.young) + " Pa, density = " + format_value(a.material.density) +
                                " kg/m^3, radius = " + format_value(a.radius) + " m: these bodies have no finite contact time (" +
                                format_value(t_contact) + " s)");
-    require(give_up / dt <= 1e8, setup.dt > 0 ? "dt" : "speed", setup.dt > 0 ? setup.dt : std::abs(vn_before),
+    // name what made it long: the step the user set, else a start gap widened by the cohesion's reach, else the speed
+    const bool gap_made_it = !timed && approach > 50 * t_contact && setup.spec.adhesive_distance > 1e-4 * a.radius;
+    require(give_up / dt <= 1e8, setup.dt > 0 ? "dt" : gap_made_it ? "adhesive-distance" : "speed",
+            setup.dt > 0 ? setup.dt : gap_made_it ? setup.spec.adhesive_distance : std::abs(vn_before),
             "values that end the collision within 1e8 steps (this one: " + format_value(give_up / dt) + " steps)");
     const long max_steps = static_cast<long>(std::ceil(give_up / dt));
 

@@ -157,6 +157,11 @@ BOOST_AUTO_TEST_CASE(every_contact_flag_of_collide) {
             ++cases;
             accepted += a.code == 0;
         }
+    // found by the long mode (the sample above skips it): a start gap widened past any step budget by the
+    // cohesion's reach names that flag, not the speed
+    const Answer far = run({"collide", "--adhesive-distance", "1e308", "--json"});
+    BOOST_TEST(far.code == 2);
+    expect_clean(far, "adhesive-distance = ", "--adhesive-distance 1e308");
     BOOST_TEST_MESSAGE(cases << " flag mutations, " << accepted << " accepted");
 }
 
