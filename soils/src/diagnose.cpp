@@ -1,5 +1,6 @@
 #include "diagnose.hpp"
 
+#include "naming_rule.hpp"
 #include "repose/output.hpp"
 
 #include <gsl/gsl_cdf.h>
@@ -240,29 +241,29 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
             s.loso_rmse_deg = soils.size() > 1 ? std::sqrt(loso / n) : NAN;
             R.scores.push_back(s);
         }
-        const CandidateScore* best = nullptr;
+        // the naming rule (naming_rule.hpp), on the tried candidates' predictions at their strengths
+        std::vector<RuleCandidate> tried;
         for (const auto& s : R.scores)
-            if (s.refusal.empty() && (!best || s.bic < best->bic)) best = &s;
-        // BIC units within 2 of each other are no evidence either way (Kass & Raftery): among such rivals the one
-        // that predicts held-out soils better is taken
-        const CandidateScore* by_bic = best;
-        for (const auto& s : R.scores)
-            if (best && s.refusal.empty() && s.bic - by_bic->bic < 2 && std::isfinite(s.loso_rmse_deg) &&
-                s.loso_rmse_deg < best->loso_rmse_deg)
-                best = &s;
-        if (!best) {
-            R.verdict = "no candidate could be tried";
-        } else if (best->delta_bic > o.bic_threshold) {
-            R.verdict = "none: the best candidate, " + best->name + ", lowers BIC by " + fmt("%.1f", -best->delta_bic) +
-                        ", less than the " + fmt("%.0f", -o.bic_threshold) + " that strong evidence needs; stop";
-        } else if (std::isfinite(best->loso_rmse_deg) && best->loso_rmse_deg >= R.gap_before_deg) {
-            R.verdict = "none: " + best->name + " fits (delta BIC " + fmt("%.1f", best->delta_bic) +
-                        ") but does not predict held-out soils (LOSO RMSE " + fmt("%.2f", best->loso_rmse_deg) + " deg >= " +
-                        fmt("%.2f", R.gap_before_deg) + " deg now); stop";
+            if (s.refusal.empty()) tried.push_back({s.name, s.bic, s.delta_bic, s.loso_rmse_deg, interpolate(s, s.strength)});
+        std::vector<double> lo, hi;
+        for (const auto& row : rows) lo.push_back(row.angle_min_deg), hi.push_back(row.angle_max_deg);
+        const std::vector<double> sigma = diagnose_noise_sd(current.sd, o.seeds, lo, hi);
+        for (auto& s : R.scores)
+            if (s.refusal.empty() && !tried.empty()) {
+                const auto best_bic = std::min_element(tried.begin(), tried.end(), [](auto& a, auto& b) { return a.bic < b.bic; });
+                s.separation_from_best = expected_separation(best_bic->prediction_deg, interpolate(s, s.strength), sigma);
+            }
+        const NamingDecision decision = decide(tried, o.bic_threshold, R.gap_before_deg, sigma);
+        R.indistinguishable = decision.indistinguishable;
+        if (decision.named == "none" || decision.named == "ambiguous") {
+            R.named_effect = decision.named;
+            R.verdict = decision.reason;
         } else {
-            const CandidateScore* second = nullptr;  // a rival this close is not told apart by these data
-            for (const auto& s : R.scores)
-                if (s.refusal.empty() && &s != best && std::abs(s.bic - best->bic) < 2 && (!second || s.bic < second->bic)) second = &s;
+            auto score = [&](const std::string& name) {
+                return &*std::find_if(R.scores.begin(), R.scores.end(), [&](const CandidateScore& c) { return c.name == name; });
+            };
+            const CandidateScore* best = score(decision.named);
+            const CandidateScore* second = decision.rival.empty() ? nullptr : score(decision.rival);
             R.named_effect = best->name;
             R.strength = best->strength;
             R.delta_bic = best->delta_bic;
@@ -274,12 +275,13 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
                         ", LOSO RMSE " + fmt("%.2f", best->loso_rmse_deg) + " deg; gap " + fmt("%.2f", R.gap_before_deg) +
                         " -> " + fmt("%.2f", R.gap_after_deg) + " deg in new runs" +
                         (second ? "; " + second->name + " fits about as well (BIC " + fmt("%+.1f", second->bic - best->bic) +
-                                      ", LOSO RMSE " + fmt("%.2f", second->loso_rmse_deg) +
-                                      " deg): BIC cannot tell them apart, the held-out error decides; a condition that moves one "
-                                      "and not the other would settle it"
+                                      ", LOSO RMSE " + fmt("%.2f", second->loso_rmse_deg) + " deg) but predicts these conditions " +
+                                      "differently (expected separation " + fmt("%.1f", decision.rival_separation) +
+                                      " BIC units): the held-out error decides; a condition that moves one and not the other "
+                                      "would settle it"
                                 : std::string());
         }
-        const bool stop = R.named_effect == "none";
+        const bool stop = R.named_effect == "none" || R.named_effect == "ambiguous";
         d.rounds.push_back(std::move(R));
         if (stop) break;
     }
@@ -303,7 +305,8 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
             if (!s.refusal.empty()) j["refused"] = s.refusal;
             else
                 j.update({{"strength", num(s.strength)}, {"rmse_deg", num(s.rmse_deg)}, {"bic", num(s.bic)},
-                          {"delta_bic", num(s.delta_bic)}, {"loso_rmse_deg", num(s.loso_rmse_deg)}, {"grid", s.grid},
+                          {"delta_bic", num(s.delta_bic)}, {"loso_rmse_deg", num(s.loso_rmse_deg)},
+                          {"expected_separation_from_best", num(s.separation_from_best)}, {"grid", s.grid},
                           {"grid_deg", s.grid_deg}});
             scores.push_back(j);
         }
@@ -315,6 +318,7 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
         const std::size_t i = R.largest_row;
         rounds.push_back({{"model_in", effects},
                           {"named_effect", R.named_effect},
+                          {"indistinguishable", R.indistinguishable},
                           {"strength", num(R.strength)},
                           {"delta_bic", num(R.delta_bic)},
                           {"gap_before_deg", R.gap_before_deg},
@@ -332,7 +336,7 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
     double gap_after = first.gap_before_deg;  // after every named effect (the last confirmed model)
     std::vector<json> named;
     for (const auto& R : d.rounds)
-        if (R.named_effect != "none") {
+        if (names_an_effect(R)) {
             gap_after = R.gap_after_deg;
             named.push_back({{"name", R.named_effect}, {"strength", R.strength}});
         }
@@ -340,7 +344,8 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
             {"named_effect", first.named_effect},
             {"strength", num(first.strength)},
             {"gap_before_deg", first.gap_before_deg},
-            {"gap_after_deg", num(first.named_effect == "none" ? first.gap_before_deg : first.gap_after_deg)},
+            {"indistinguishable", first.indistinguishable},
+            {"gap_after_deg", num(names_an_effect(first) ? first.gap_after_deg : first.gap_before_deg)},
             {"delta_bic", num(first.delta_bic)},
             {"largest_disagreement", rounds.front()["largest_disagreement"]},
             {"residual_trends", rounds.front()["residual_trends"]},
@@ -363,7 +368,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
     csv << "soil,moisture_pct,measured_deg,measured_min_deg,measured_max_deg,baseline_deg";
     std::vector<const DiagnosisRound*> named;
     for (const auto& R : d.rounds)
-        if (R.named_effect != "none") named.push_back(&R), csv << ",after_" << R.named_effect << "_deg";
+        if (names_an_effect(R)) named.push_back(&R), csv << ",after_" << R.named_effect << "_deg";
     csv << "\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         csv << rows[i].soil << "," << rows[i].moisture_pct << "," << rows[i].angle_deg << "," << rows[i].angle_min_deg << ","
@@ -377,8 +382,10 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
        << " runs made, " << d.runs_reused << " reused, wall time " << fmt("%.0f", d.wall_time_s) << " s.\n\n"
        << "Method (soils/src/diagnose.hpp): residual r = φ_measured − φ_simulated; each candidate's strength calibrated by "
           "least squares on a grid of simulations (linear interpolation, GSL Brent); BIC = n ln(SSE/n) + p ln n; an effect is "
-          "named when ΔBIC ≤ −6 and its leave-one-soil-out (LOSO) RMSE is below the current model's; between rivals within 2 "
-          "BIC units the lower LOSO error decides.\n\n"
+          "named when ΔBIC ≤ −6 and its leave-one-soil-out (LOSO) RMSE is below the current model's (soils/src/naming_rule.hpp). "
+          "Rivals within 2 BIC units whose predictions differ by less than the data's noise (E = n ln(1 + D/n) < 2, "
+          "D = Σ((p_a − p_b)/σ)², σ from the seeds' sd and the measured range read as ±2σ) make the verdict ambiguous; between "
+          "rivals that predict differently the lower LOSO error decides, among those that pass −6 themselves.\n\n"
        << candidates_table() << "\n";
     for (std::size_t k = 0; k < d.rounds.size(); ++k) {
         const auto& R = d.rounds[k];
@@ -391,16 +398,16 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
         for (const auto& t : R.trends)
             md << "| " << t.covariate << " | " << fmt("%.3g", t.slope) << " | " << fmt("%.2f", t.r2) << " | "
                << (std::isfinite(t.p_value) ? fmt("%.2g", t.p_value) : "–") << " |\n";
-        md << "\n| candidate | strength | RMSE [°] | ΔBIC | LOSO RMSE [°] |\n|---|---|---|---|---|\n";
+        md << "\n| candidate | strength | RMSE [°] | ΔBIC | LOSO RMSE [°] | E vs the lowest BIC |\n|---|---|---|---|---|---|\n";
         for (const auto& s : R.scores) {
             if (!s.refusal.empty()) {
-                md << "| " << s.name << " | not tried: " << s.refusal << " | | | |\n";
+                md << "| " << s.name << " | not tried: " << s.refusal << " | | | | |\n";
                 continue;
             }
             const bool is_named = s.name == R.named_effect;
             md << "| " << (is_named ? "**" + s.name + "**" : s.name) << " | " << fmt("%.4g", s.strength) << " " << find_candidate(s.name).unit
                << " | " << fmt("%.2f", s.rmse_deg) << " | " << fmt("%.1f", s.delta_bic) << " | " << fmt("%.2f", s.loso_rmse_deg)
-               << (s.note.empty() ? "" : " (" + s.note + ")") << " |\n";
+               << (s.note.empty() ? "" : " (" + s.note + ")") << " | " << fmt("%.1f", s.separation_from_best) << " |\n";
         }
         md << "\nVerdict: " << R.verdict << ".\n\n";
     }

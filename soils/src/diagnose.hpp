@@ -11,10 +11,11 @@
 //   BIC         n ln(SSE/n) + p ln n, p = number of calibrated strengths (the baseline's current model: 0 more);
 //               delta_bic = BIC(candidate) - BIC(current model);
 //   LOSO        leave one soil out: calibrate on the other soils, predict the held-out soil's rows; RMSE;
-//   naming      the candidate of lowest BIC is named when delta_bic <= -6 ("strong" evidence, Kass & Raftery
-//               1995) and its LOSO error is below the current model's RMSE (it predicts soils it was not fitted
-//               to); otherwise the verdict is "none". Rivals within 2 BIC units of the lowest are no evidence
-//               either way: among them the lowest LOSO error is taken, and the verdict names the rival;
+//   naming      naming_rule.hpp: the candidate of lowest BIC is named when delta_bic <= -6 ("strong" evidence,
+//               Kass & Raftery 1995) and its LOSO error is below the current model's RMSE (it predicts soils it
+//               was not fitted to); rivals within 2 BIC units that predict the conditions alike within the
+//               data's noise make the verdict "ambiguous"; between rivals that predict differently the lower
+//               LOSO error decides, among those that pass the threshold themselves; otherwise "none";
 //   gap         RMSE over conditions of the current model, before; after, from new runs at s* (not the
 //               interpolant).
 // Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`.
@@ -51,6 +52,7 @@ struct CandidateScore {
     std::string name, refusal;      ///< refusal: why it was not tried ("" = tried)
     std::string note;               ///< e.g. the grid was cut where runs went unstable
     double strength = 0, rmse_deg = 0, bic = 0, delta_bic = 0, loso_rmse_deg = 0;
+    double separation_from_best = 0;  ///< expected BIC difference from the lowest-BIC candidate (naming_rule.hpp)
     std::vector<double> grid;       ///< strengths simulated
     std::vector<std::vector<double>> grid_deg;  ///< [grid point][row] mean angle
 };
@@ -62,12 +64,16 @@ struct DiagnosisRound {
     std::size_t largest_row = 0;            ///< the row with the largest |residual|
     std::vector<Trend> trends;
     std::vector<CandidateScore> scores;
-    std::string named_effect = "none";
+    std::string named_effect = "none";      ///< a candidate, "none" or "ambiguous" (naming_rule.hpp)
+    std::vector<std::string> indistinguishable;  ///< with "ambiguous": the candidates these data cannot tell apart
     double strength = NAN, delta_bic = NAN;
     std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
     double gap_after_deg = NAN;
     std::string verdict;                    ///< one sentence: why this effect, or why none (the stop rule)
 };
+
+/// Whether the round named an effect (and added it): not "none", not "ambiguous".
+inline bool names_an_effect(const DiagnosisRound& R) { return R.named_effect != "none" && R.named_effect != "ambiguous"; }
 
 struct DiagnoseOptions {
     int seeds = 3;              ///< seeds per condition (1, 2, ... ; synthesize uses others)

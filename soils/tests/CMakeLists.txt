@@ -14,3 +14,6 @@ soildem_boost_test(TARGET test_recommend NAME soils_recommend SOURCE test_recomm
                    LABEL soils TIMEOUT 60)
 # The claims ledger's rules on hand-made seeds (no simulation)
 soildem_boost_test(TARGET test_claims NAME soils_claims SOURCE test_claims.cpp LIBS soildem_soils LABEL soils TIMEOUT 30)
+# The naming rule of a diagnosis round, case by case (no simulation)
+soildem_boost_test(TARGET test_naming_rule NAME soils_naming_rule SOURCE test_naming_rule.cpp LIBS soildem_soils
+                   LABEL soils TIMEOUT 30)

@@ -151,7 +151,7 @@ BOOST_AUTO_TEST_CASE(two_hidden_effects_found_in_two_rounds) {
     BOOST_TEST_REQUIRE(d.rounds.size() >= 2u);
     std::vector<std::string> named;
     for (const auto& R : d.rounds)
-        if (R.named_effect != "none") named.push_back(R.named_effect);
+        if (names_an_effect(R)) named.push_back(R.named_effect);
     std::sort(named.begin(), named.end());
     BOOST_TEST((named == std::vector<std::string>{"clay_cohesion", "rolling_resistance"}));
 }

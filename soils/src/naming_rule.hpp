@@ -1,0 +1,58 @@
+// How a diagnosis round ends: the naming rule as a pure function of the tried candidates' scores
+// (diagnose.hpp computes them), so each of its cases is tested on its own (soils/tests/test_naming_rule.cpp).
+//
+// Inputs per candidate: its BIC and delta_bic against the current model, its leave-one-soil-out RMSE, and its
+// prediction at every measured condition at its calibrated strength. Per condition, the data's noise sd
+//   sigma_i = sqrt(sd_sim,i^2 / k + ((max_i - min_i) / 4)^2)
+// (the current model's seeds' sd over k seeds, and the measured range read as +-2 sd: diagnose_noise_sd).
+//
+// Whether the data can tell two candidates a, b apart at all: if one were true, the other's SSE would exceed
+// its own by about D = sum_i ((p_a,i - p_b,i) / sigma_i)^2 noise variances, so the BIC difference one expects
+// between them is
+//   E(a, b) = n ln(1 + D / n)                                     (expected_separation)
+// and E < 2 means they predict these conditions alike within the noise (Kass & Raftery 1995: below 2 BIC
+// units "not worth more than a bare mention").
+//
+// The rule, in order:
+//   1. nothing tried: "none";
+//   2. b = the lowest BIC; delta_bic(b) > threshold (-6, "strong"): "none";
+//   3. close = the others within 2 BIC of b (the fit cannot tell them from b);
+//   4. twins = close candidates with E(b, c) < 2: "ambiguous", naming b and the twins (a name would be a guess);
+//   5. the named one is b, unless a close candidate that itself passes the threshold predicts held-out soils
+//      better (lower LOSO RMSE): then that one (a close candidate failing the threshold is mentioned, never
+//      named, and never blocks b);
+//   6. if the named one's LOSO RMSE is not below the current model's RMSE: "none" (it fits, but does not
+//      predict soils it was not fitted to).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace soildem {
+
+struct RuleCandidate {
+    std::string name;
+    double bic = 0, delta_bic = 0, loso_rmse_deg = 0;  ///< loso NaN: a single soil, no held-out check
+    std::vector<double> prediction_deg;                ///< per condition, at the calibrated strength
+};
+
+struct NamingDecision {
+    std::string named = "none";                  ///< a candidate's name, "ambiguous" or "none"
+    std::vector<std::string> indistinguishable;  ///< with "ambiguous": the tied candidates, lowest BIC first
+    std::string rival;                           ///< a close candidate that was not named ("" if none)
+    double rival_separation = 0;                 ///< E(named or b, rival)
+    std::string reason;                          ///< one sentence: why this name, or why none
+};
+
+/// E(a, b) = n ln(1 + D/n) with D = sum ((a_i - b_i) / sigma_i)^2 (the header's formula).
+double expected_separation(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& sigma);
+
+/// sigma_i = sqrt(sd_i^2 / seeds + ((max_i - min_i) / 4)^2), floored at 0.01 deg.
+std::vector<double> diagnose_noise_sd(const std::vector<double>& sim_sd, int seeds, const std::vector<double>& measured_min,
+                                      const std::vector<double>& measured_max);
+
+/// The rule of the header. `gap_before_deg`: the current model's RMSE; `sigma`: per condition.
+NamingDecision decide(const std::vector<RuleCandidate>& tried, double bic_threshold, double gap_before_deg,
+                      const std::vector<double>& sigma);
+
+}  // namespace soildem

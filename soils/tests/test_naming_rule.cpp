@@ -1,0 +1,84 @@
+// The naming rule (soils/src/naming_rule.hpp) case by case, on hand-made scores: a clear winner, no effect, a
+// rival under the threshold that must not block the winner, a tie told apart by the held-out error, a tie the
+// data cannot tell apart (ambiguous), a winner that does not predict held-out soils, nothing tried; and the
+// expected separation against its closed form.
+#define BOOST_TEST_MODULE naming_rule
+#include <boost/test/unit_test.hpp>
+
+#include "soils/src/naming_rule.hpp"
+
+#include <cmath>
+
+using namespace soildem;
+
+namespace {
+
+const std::vector<double> kSigma(6, 1.0);  // 1 deg noise at six conditions
+
+/// A candidate whose predictions are `base` + `shift` at every condition, or + `shift` * (i - 2.5) with `slope`.
+RuleCandidate cand(const std::string& name, double bic, double loso, double shift, bool slope = false) {
+    RuleCandidate c{name, bic, bic, loso, {}};  // the current model's BIC taken as 0: delta_bic = bic
+    for (int i = 0; i < 6; ++i) c.prediction_deg.push_back(20 + (slope ? shift * (i - 2.5) : shift));
+    return c;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(expected_separation_closed_form) {
+    // a constant difference delta at n conditions of noise sigma: D = n delta^2 / sigma^2, E = n ln(1 + delta^2/sigma^2)
+    const std::vector<double> a(6, 20.0), b(6, 21.5), s(6, 0.5);
+    BOOST_TEST(expected_separation(a, b, s) == 6 * std::log(1 + 9.0), boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(expected_separation(a, a, s) == 0.0);
+    // the noise sd: seeds' sd over k seeds and the range read as +-2 sd, added in quadrature
+    const auto sd = diagnose_noise_sd({1.2, 0.0}, 2, {10, 5}, {12, 5});
+    BOOST_TEST(sd[0] == std::sqrt(1.44 / 2 + 0.25), boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(sd[1] == 0.01);  // floored
+}
+
+BOOST_AUTO_TEST_CASE(a_clear_winner_is_named) {
+    const auto d = decide({cand("clay", -20, 3, 4), cand("walls", -8, 5, 0, true)}, -6, 6, kSigma);
+    BOOST_TEST(d.named == "clay");
+    BOOST_TEST(d.rival.empty());  // walls is 12 BIC units behind: no rival
+}
+
+BOOST_AUTO_TEST_CASE(weak_evidence_names_nothing) {
+    const auto d = decide({cand("clay", -5, 3, 4), cand("walls", -1, 5, 1)}, -6, 6, kSigma);
+    BOOST_TEST(d.named == "none");
+    BOOST_TEST(d.reason.find("less than the 6") != std::string::npos, d.reason);
+}
+
+BOOST_AUTO_TEST_CASE(a_rival_under_the_threshold_does_not_block_the_winner) {
+    // clay at -7, walls at -5.5 with a better held-out error and a different pattern: walls cannot be named (it
+    // fails -6), and must not block clay (the rule before this one applied -6 to walls and named nothing)
+    const auto d = decide({cand("clay", -7, 4, 3), cand("walls", -5.5, 2, 2, true)}, -6, 6, kSigma);
+    BOOST_TEST(d.named == "clay");
+    BOOST_TEST(d.rival == "walls");
+}
+
+BOOST_AUTO_TEST_CASE(a_tie_told_apart_by_the_held_out_error) {
+    // both pass, within 2 BIC, predicting differently (a shift against a slope): the lower LOSO error is named
+    const auto d = decide({cand("clay", -12, 4, 3), cand("cementation", -11, 2, 2, true)}, -6, 6, kSigma);
+    BOOST_TEST(d.named == "cementation");
+    BOOST_TEST(d.rival == "clay");
+    BOOST_TEST(d.rival_separation > 2);
+}
+
+BOOST_AUTO_TEST_CASE(a_tie_the_data_cannot_tell_apart_is_ambiguous) {
+    // rolling and walls shift every condition alike (0.3 deg apart at 1 deg noise: E = 6 ln 1.09 = 0.52)
+    const auto d = decide({cand("rolling", -10, 3, 3.0), cand("walls", -9, 2, 3.3), cand("clay", -2, 5, 1, true)}, -6, 6, kSigma);
+    BOOST_TEST(d.named == "ambiguous");
+    BOOST_TEST((d.indistinguishable == std::vector<std::string>{"rolling", "walls"}));
+    BOOST_TEST(d.reason.find("cannot tell them apart") != std::string::npos, d.reason);
+}
+
+BOOST_AUTO_TEST_CASE(a_fit_that_does_not_predict_held_out_soils_is_not_named) {
+    const auto d = decide({cand("clay", -12, 7, 3)}, -6, 6, kSigma);  // LOSO 7 deg >= the current 6 deg
+    BOOST_TEST(d.named == "none");
+    BOOST_TEST(d.reason.find("does not predict held-out soils") != std::string::npos, d.reason);
+}
+
+BOOST_AUTO_TEST_CASE(nothing_tried_names_nothing) {
+    const auto d = decide({}, -6, 6, kSigma);
+    BOOST_TEST(d.named == "none");
+    BOOST_TEST(d.reason == "no candidate could be tried");
+}
