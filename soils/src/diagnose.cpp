@@ -164,6 +164,31 @@ double rmse(const std::vector<Condition>& rows, const std::vector<double>& sim) 
 
 }  // namespace
 
+std::pair<double, double> likelihood_interval(const std::function<double(double)>& sse, double best, double lo, double hi,
+                                              std::size_t n) {
+    const double floor = static_cast<double>(n) * 1e-4;
+    const double limit = std::max(sse(best), floor) * std::exp(3.84 / static_cast<double>(n));
+    auto inside = [&](double s) { return std::max(sse(s), floor) <= limit; };
+    auto edge = [&](double end) {  // from best towards `end`: the last strength inside
+        const int steps = 400;
+        double in = best;
+        for (int k = 1; k <= steps; ++k) {
+            const double s = best + (end - best) * k / steps;
+            if (!inside(s)) {
+                double out = s;
+                for (int it = 0; it < 60; ++it) {
+                    const double mid = 0.5 * (in + out);
+                    (inside(mid) ? in : out) = mid;
+                }
+                return in;
+            }
+            in = s;
+        }
+        return end;
+    };
+    return {edge(lo), edge(hi)};
+}
+
 // ---- the workflow ------------------------------------------------------------------------------------------
 
 Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& rows,
@@ -226,6 +251,8 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
                 continue;
             }
             s.strength = calibrate_strength(s, rows, all_rows(n));
+            std::tie(s.strength_low, s.strength_high) = likelihood_interval(
+                [&](double x) { return sse(rows, interpolate(s, x), all_rows(n)); }, s.strength, s.grid.front(), s.grid.back(), n);
             const std::vector<double> pred = interpolate(s, s.strength);
             s.rmse_deg = rmse(rows, pred);
             s.bic = bic(sse(rows, pred, all_rows(n)), n, p_now + 1);
@@ -266,6 +293,8 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
             const CandidateScore* second = decision.rival.empty() ? nullptr : score(decision.rival);
             R.named_effect = best->name;
             R.strength = best->strength;
+            R.strength_low = best->strength_low;
+            R.strength_high = best->strength_high;
             R.delta_bic = best->delta_bic;
             effects.push_back({&find_candidate(best->name), best->strength});
             current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + best->name, o.progress);
@@ -306,6 +335,7 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
             else
                 j.update({{"strength", num(s.strength)}, {"rmse_deg", num(s.rmse_deg)}, {"bic", num(s.bic)},
                           {"delta_bic", num(s.delta_bic)}, {"loso_rmse_deg", num(s.loso_rmse_deg)},
+                          {"strength_interval", {num(s.strength_low), num(s.strength_high)}},
                           {"expected_separation_from_best", num(s.separation_from_best)}, {"grid", s.grid},
                           {"grid_deg", s.grid_deg}});
             scores.push_back(j);
@@ -320,6 +350,7 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
                           {"named_effect", R.named_effect},
                           {"indistinguishable", R.indistinguishable},
                           {"strength", num(R.strength)},
+                          {"strength_interval", {num(R.strength_low), num(R.strength_high)}},
                           {"delta_bic", num(R.delta_bic)},
                           {"gap_before_deg", R.gap_before_deg},
                           {"gap_after_deg", num(R.gap_after_deg)},
@@ -330,6 +361,7 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
                           {"residual_trends", trends},
                           {"candidates", scores},
                           {"before_deg", R.before_deg},
+                          {"before_sd_deg", R.before_sd_deg},
                           {"after_deg", R.after_deg}});
     }
     const auto& first = d.rounds.front();
@@ -343,6 +375,7 @@ nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
     return {{"baseline", d.baseline},
             {"named_effect", first.named_effect},
             {"strength", num(first.strength)},
+            {"strength_interval", {num(first.strength_low), num(first.strength_high)}},
             {"gap_before_deg", first.gap_before_deg},
             {"indistinguishable", first.indistinguishable},
             {"gap_after_deg", num(names_an_effect(first) ? first.gap_after_deg : first.gap_before_deg)},
@@ -398,14 +431,15 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vect
         for (const auto& t : R.trends)
             md << "| " << t.covariate << " | " << fmt("%.3g", t.slope) << " | " << fmt("%.2f", t.r2) << " | "
                << (std::isfinite(t.p_value) ? fmt("%.2g", t.p_value) : "–") << " |\n";
-        md << "\n| candidate | strength | RMSE [°] | ΔBIC | LOSO RMSE [°] | E vs the lowest BIC |\n|---|---|---|---|---|---|\n";
+        md << "\n| candidate | strength (95 % interval) | RMSE [°] | ΔBIC | LOSO RMSE [°] | E vs the lowest BIC |\n|---|---|---|---|---|---|\n";
         for (const auto& s : R.scores) {
             if (!s.refusal.empty()) {
                 md << "| " << s.name << " | not tried: " << s.refusal << " | | | | |\n";
                 continue;
             }
             const bool is_named = s.name == R.named_effect;
-            md << "| " << (is_named ? "**" + s.name + "**" : s.name) << " | " << fmt("%.4g", s.strength) << " " << find_candidate(s.name).unit
+            md << "| " << (is_named ? "**" + s.name + "**" : s.name) << " | " << fmt("%.4g", s.strength) << " ("
+               << fmt("%.3g", s.strength_low) << "–" << fmt("%.3g", s.strength_high) << ") " << find_candidate(s.name).unit
                << " | " << fmt("%.2f", s.rmse_deg) << " | " << fmt("%.1f", s.delta_bic) << " | " << fmt("%.2f", s.loso_rmse_deg)
                << (s.note.empty() ? "" : " (" + s.note + ")") << " | " << fmt("%.1f", s.separation_from_best) << " |\n";
         }

@@ -28,7 +28,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace soildem {
@@ -52,6 +54,7 @@ struct CandidateScore {
     std::string name, refusal;      ///< refusal: why it was not tried ("" = tried)
     std::string note;               ///< e.g. the grid was cut where runs went unstable
     double strength = 0, rmse_deg = 0, bic = 0, delta_bic = 0, loso_rmse_deg = 0;
+    double strength_low = NAN, strength_high = NAN;  ///< likelihood_interval of the strength
     double separation_from_best = 0;  ///< expected BIC difference from the lowest-BIC candidate (naming_rule.hpp)
     std::vector<double> grid;       ///< strengths simulated
     std::vector<std::vector<double>> grid_deg;  ///< [grid point][row] mean angle
@@ -67,6 +70,7 @@ struct DiagnosisRound {
     std::string named_effect = "none";      ///< a candidate, "none" or "ambiguous" (naming_rule.hpp)
     std::vector<std::string> indistinguishable;  ///< with "ambiguous": the candidates these data cannot tell apart
     double strength = NAN, delta_bic = NAN;
+    double strength_low = NAN, strength_high = NAN;  ///< the named strength's 95 % likelihood interval
     std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
     double gap_after_deg = NAN;
     std::string verdict;                    ///< one sentence: why this effect, or why none (the stop rule)
@@ -89,6 +93,13 @@ struct Diagnosis {
     double wall_time_s = 0;
     std::size_t runs_made = 0, runs_reused = 0;
 };
+
+/// The 95 % profile-likelihood interval of a one-strength fit with unknown noise: the strengths s around the best
+/// s* with n ln(SSE(s) / SSE(s*)) <= 3.84 (chi-square, one degree of freedom; SSE floored at n (0.01 deg)^2 as in
+/// the BIC), searched within [lo, hi]; where the set reaches an end of [lo, hi], that end is returned (the grid
+/// does not bound it there).
+std::pair<double, double> likelihood_interval(const std::function<double(double)>& sse, double best, double lo, double hi,
+                                              std::size_t n);
 
 Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& rows,
                    const std::vector<const Candidate*>& candidates, const DiagnoseOptions&, RunCache&);

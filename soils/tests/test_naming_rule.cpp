@@ -1,10 +1,11 @@
 // The naming rule (soils/src/naming_rule.hpp) case by case, on hand-made scores: a clear winner, no effect, a
 // rival under the threshold that must not block the winner, a tie told apart by the held-out error, a tie the
 // data cannot tell apart (ambiguous), a winner that does not predict held-out soils, nothing tried; and the
-// expected separation against its closed form.
+// expected separation against its closed form; the strength's likelihood interval against a quadratic SSE's.
 #define BOOST_TEST_MODULE naming_rule
 #include <boost/test/unit_test.hpp>
 
+#include "soils/src/diagnose.hpp"  // likelihood_interval
 #include "soils/src/naming_rule.hpp"
 
 #include <cmath>
@@ -81,4 +82,19 @@ BOOST_AUTO_TEST_CASE(nothing_tried_names_nothing) {
     const auto d = decide({}, -6, 6, kSigma);
     BOOST_TEST(d.named == "none");
     BOOST_TEST(d.reason == "no candidate could be tried");
+}
+
+BOOST_AUTO_TEST_CASE(likelihood_interval_of_a_quadratic_misfit) {
+    // SSE(s) = S0 + a (s - s0)^2 at n conditions: n ln(SSE/S0) = 3.84 at s0 +- sqrt(S0 (e^(3.84/n) - 1) / a)
+    const double S0 = 30, a = 50, s0 = 1.3;
+    const std::size_t n = 15;
+    auto sse = [&](double s) { return S0 + a * (s - s0) * (s - s0); };
+    const double half = std::sqrt(S0 * (std::exp(3.84 / n) - 1) / a);
+    const auto [lo, hi] = likelihood_interval(sse, s0, 0, 3, n);
+    BOOST_TEST(lo == s0 - half, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(hi == s0 + half, boost::test_tools::tolerance(1e-9));
+    // a grid that stops inside the interval: its end is returned
+    const auto [lo2, hi2] = likelihood_interval(sse, s0, 1.0, 1.5, n);
+    BOOST_TEST(lo2 == 1.0);
+    BOOST_TEST(hi2 == 1.5);
 }
