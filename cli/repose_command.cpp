@@ -29,7 +29,8 @@ struct ReposeOptions {
     std::optional<unsigned long> seed;  ///< --seed; absent: the configuration file's seed (default 1)
     int threads = -1;
     double rolling_friction = -1;
-    bool json = false, quiet = false, no_png = false, check = false, allow_long = false;
+    bool json = false, quiet = false, no_png = false, check = false, allow_long = false, energy = false;
+    std::optional<double> energy_tolerance;  ///< --energy-tolerance (implies --energy)
 };
 
 /// The progress line: stage and simulated time, redrawn in place on a terminal, a line every ~2 s otherwise.
@@ -72,6 +73,11 @@ void run(const ReposeOptions& o) {
     if (o.threads >= 0) cfg.numerics.threads = o.threads;
     if (o.benchmark_steps >= 0) cfg.numerics.benchmark_steps = o.benchmark_steps;
     if (o.allow_long) cfg.numerics.max_steps = std::numeric_limits<double>::max();
+    if (o.energy) cfg.numerics.energy_ledger = true;
+    if (o.energy_tolerance) {
+        cfg.numerics.energy_ledger = true;
+        cfg.numerics.energy_tolerance = *o.energy_tolerance;
+    }
     cfg = resolve_law_values(cfg);  // the scenario's values for this cohesion law (per_cohesion_law)
     validate(cfg);
     if (o.check) {  // the plan only: validated, costed, nothing simulated or written
@@ -147,6 +153,12 @@ void add_repose_command(CLI::App& app) {
                   "wall-time bounds) without running it; exit 2 if the run-length guard would refuse it");
     cmd->add_flag("--allow-long", opts->allow_long, "run even if the protocol's caps allow more steps than "
                   "numerics.max_steps (the run-length guard)");
+    const auto& ledger = numerics_field("energy_ledger");
+    const auto& tolerance = numerics_field("energy_tolerance");
+    cmd->add_flag("--energy", opts->energy, std::string(ledger.help) + " (numerics.energy_ledger)");
+    cmd->add_option("--energy-tolerance", opts->energy_tolerance,
+                    std::string(tolerance.help) + "; allowed " + allowed_text(tolerance) + ", default " +
+                        format_value(Numerics{}.energy_tolerance) + " (numerics.energy_tolerance; implies --energy)");
     cmd->add_flag("--json", opts->json, "print the figures as JSON only");
     cmd->add_flag("--quiet", opts->quiet, "no progress line");
     cmd->callback([opts] { run(*opts); });

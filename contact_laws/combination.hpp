@@ -15,10 +15,13 @@
 // combination, goes on top of step 2: F = F_n + F_a + F_added, and the cap's 2 F_adh becomes
 // 2 (F_adh + F_adh,added); an added JKR neck counts as touching, a bridge across a gap only keeps the pair
 // active. Off by default, then it costs one branch and changes no result.
+// The energy ledger (energy.hpp) calls force<true>, which also fills a ContactEnergy from the laws' own energy
+// functions; force<false>, the only one a run without --energy compiles, is the force alone.
 #pragma once
 
 #include "cohesion/added_cohesion.hpp"
 #include "cohesion/parallel_bond.hpp"
+#include "energy.hpp"
 #include "kinematics.hpp"
 
 #include <algorithm>
@@ -62,7 +65,11 @@ struct Combination {
     /// How far beyond touching (a gap, in m) this model still exerts a force: the cohesions' reach.
     static double range(const Params& p) { return std::max(Cohesion::range(p.cohesion), AddedCohesion::range(p.added)); }
 
-    static ContactForce force(const Params& p, History& h, const Kinematics& k) {
+    /// The contact's force; with Ledger, also its energy terms in `*e` (the arithmetic of the force is the same).
+    template <bool Ledger = false>
+    static ContactForce force(const Params& p, History& h, const Kinematics& k, ContactEnergy* e = nullptr) {
+        [[maybe_unused]] typename Cohesion::History cohesion_before{};
+        if constexpr (Ledger) cohesion_before = h.cohesion;
         // The added cohesion first (it reads only s and its own history). Off, it costs this one branch, and its
         // zeros change no sum: F_n + F_a is never -0.0, so adding +0.0 leaves every bit as it was.
         AddedCohesion::Sum fb;
@@ -85,6 +92,7 @@ struct Combination {
             if constexpr (!has_bond) fa = Cohesion::force(p.cohesion, h.cohesion, k);
             out.normal = fn.force + fa.force + fb.force;
         }
+        if constexpr (Ledger) normal_energy(p, h, cohesion_before, k, fn, *e);
         out.touching = fn.contact || fa.contact || fb_contact;
         out.active = out.touching || fa.force != 0 || fb.force != 0;
         if (!out.touching) {
@@ -95,7 +103,36 @@ struct Combination {
         const NormalLoad load{std::max(0.0, out.normal + 2 * (fa.pull_off + fb.pull_off)), fn.stiffness};
         out.tangential = Tangential::force(p.tangential, h.tangential, k, load);
         out.rolling_moment = Rolling::moment(p.rolling, h.rolling, k, load);
+        if constexpr (Ledger) {
+            if constexpr (requires { Tangential::stored(p.tangential, h.tangential, load); })
+                e->stored_tangential = Tangential::stored(p.tangential, h.tangential, load);
+            if constexpr (requires { Rolling::stored(p.rolling, h.rolling, load); })
+                e->stored_rolling = Rolling::stored(p.rolling, h.rolling, load);
+        }
         return out;
+    }
+
+    /// The normal and cohesion slots' energy terms (the ledger only); a law without an energy function leaves
+    /// its terms at 0 and, in the normal slot, normal_exact false.
+    static void normal_energy(const Params& p, const History& h, const typename Cohesion::History& cohesion_before,
+                              const Kinematics& k, const NormalForce& fn, ContactEnergy& e) {
+        NormalEnergy n;
+        if constexpr (Cohesion::info.replaces_normal) {
+            if constexpr (requires { Cohesion::template energy<Normal>(p.cohesion, cohesion_before, h.cohesion, k, p.normal,
+                                                                        h.normal, fn.force); }) {
+                n = Cohesion::template energy<Normal>(p.cohesion, cohesion_before, h.cohesion, k, p.normal, h.normal, fn.force);
+                e.normal_exact = true;
+            }
+        } else {
+            if (fn.contact) n = Normal::energy(p.normal, h.normal, k, fn.force);
+            e.normal_exact = true;
+            if constexpr (requires { Cohesion::potential(p.cohesion, k.s); }) e.stored_cohesion = Cohesion::potential(p.cohesion, k.s);
+        }
+        e.normal_force = e.normal_exact ? fn.force : 0.0;
+        e.damping_force = n.damping_force;
+        e.hysteresis_force = n.hysteresis_force;
+        e.stored_normal = n.stored;
+        e.jump = n.jump;
     }
 
     // ---- a parallel bond (has_bond only) -------------------------------------------------------------

@@ -116,7 +116,15 @@ const std::vector<Field<Numerics>> kNumericsFields{
      .help = "refuse a run whose protocol caps allow more time steps than this (raise it to run anyway)", .omit_when_default = true},
     {.name = "max_overlap_fraction", .number = &Numerics::max_overlap_fraction,
      .range = {.hi = 1, .lo_open = true, .hi_open = false},
-     .help = "stop with a diagnosis if an overlap exceeds this fraction of R"}};
+     .help = "stop with a diagnosis if an overlap exceeds this fraction of R"},
+    // both written only when set, so the stored parameters (and sweep --resume's keys) of runs without the
+    // ledger stay as they were
+    {.name = "energy_ledger", .flag = &Numerics::energy_ledger,
+     .help = "keep the energy ledger: work of gravity and walls, dissipation by mechanism, stored and kinetic "
+             "energy, energy_balance_error in the results (costs nothing when off)", .omit_when_default = true},
+    {.name = "energy_tolerance", .number = &Numerics::energy_tolerance, .range = {.hi = 1, .lo_open = true, .hi_open = false},
+     .help = "with the energy ledger: stop with a diagnosis when the energy created exceeds this fraction of the "
+             "energy put in (gravity, walls, insertion)", .omit_when_default = true}};
 
 // A repose particle is a real solid: the material table's ranges (any positive modulus, for collide's benchmark
 // materials) narrowed to the span of Ashby's modulus-density charts (Ashby 2011, Materials Selection in
@@ -310,6 +318,12 @@ nlohmann::json to_json(const ReposeConfig& c) {
     j["numerics"] = n;
     if (!c.per_cohesion_law.empty()) j["per_cohesion_law"] = c.per_cohesion_law;  // an unresolved base only
     return j;
+}
+
+const Field<Numerics>& numerics_field(const std::string& name) {
+    for (const auto& f : kNumericsFields)
+        if (name == f.name) return f;
+    throw std::logic_error("no numerics field " + name);
 }
 
 ReposeConfig resolve_law_values(ReposeConfig c) {

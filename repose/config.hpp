@@ -78,6 +78,9 @@ struct Numerics {
     bool progress = true;               ///< progress line on stderr
     long benchmark_steps = 0;           ///< > 0: after the fill, time this many steps of the packing at rest
                                         ///< in the cylinder and stop (no lift): the fixed benchmark case
+    bool energy_ledger = false;         ///< keep the energy ledger (repose/energy_ledger.hpp; --energy)
+    double energy_tolerance = 0.01;     ///< with the ledger: stop when the energy created exceeds this fraction
+                                        ///< of the energy put in
 };
 
 struct ReposeConfig {
@@ -104,6 +107,9 @@ struct ReposeConfig {
 /// The configuration of a run: the per_cohesion_law values of its cohesion law written into particle_particle,
 /// the table emptied (to_json then writes the run's parameters as it did before the table existed).
 ReposeConfig resolve_law_values(ReposeConfig);
+
+/// The numerics fields' table (name, range, help), for a CLI flag that sets one of them.
+const Field<Numerics>& numerics_field(const std::string& name);
 
 /// Validates every field; throws InvalidParameter naming the field, its value and the allowed range.
 void validate(const ReposeConfig&);

@@ -5,15 +5,21 @@
 //
 // Determinism: pair forces are computed (in parallel) into per-pair slots and then summed onto particles
 // in pair order, so a run is bit-identical for any thread count.
+//
+// The energy ledger (energy_ledger.hpp) is a second instantiation of the force loop (the Ledger template
+// argument of step_with, compute_forces, pair_contact, wall_contact): off, the loop is the one it always was.
 #pragma once
 
+#include "energy_ledger.hpp"
 #include "particles.hpp"
 
 #include "contact_laws/cohesion/parallel_bond.hpp"
+#include "contact_laws/energy.hpp"
 #include "contact_laws/material.hpp"
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,8 +64,24 @@ public:
     void prime() {
         x_at_build_ = p_.x;
         rebuild();
-        compute_forces();
+        if (!ledger_) {
+            compute_forces<false>();
+            return;
+        }
+        compute_forces<true>();
+        ledger_->start(kinetic_energy());
+        ledger_pass(0.5 * dt_);  // the trapezoid's first half step, F(0) . v(0) dt/2
     }
+
+    /// Turns the energy ledger on; call before prime(). Every `check_every` steps it stops the run (Unstable, the
+    /// message ending with `why`) once the energy created exceeds `tolerance` times the energy put in.
+    void enable_energy_ledger(double tolerance, std::string why, long check_every) {
+        ledger_.emplace(tolerance, std::move(why));
+        ledger_check_every_ = std::max(1L, check_every);
+    }
+    bool energy_ledger_on() const { return ledger_.has_value(); }
+    /// The ledger's totals now (the ledger must be on).
+    EnergyTerms energy_terms() const { return ledger_->terms(kinetic_energy()); }
 
     static int threads() {
 #ifdef _OPENMP
@@ -103,6 +125,7 @@ public:
     /// Removes particle i (e.g. trimming the fill); its contacts end.
     void remove(std::size_t i) {
         if (!p_.alive[i]) return;
+        if (ledger_) ledger_->add_removed(kinetic_energy(i));
         p_.alive[i] = 0;
         --alive_;
         p_.v[i].setZero();
@@ -111,11 +134,16 @@ public:
 
     /// Brings a removed (or not yet inserted) particle i into the run at x with velocity v.
     void place(std::size_t i, const Vec3& x, const Vec3& v) {
+        if (ledger_ && p_.alive[i]) ledger_->add_removed(kinetic_energy(i));
         if (!p_.alive[i]) ++alive_;
         p_.alive[i] = 1;
         p_.x[i] = x;
         p_.v[i] = v;
         restart(i);
+        if (ledger_) {  // its kinetic energy, and gravity's work over the half step before its first force
+            ledger_->add_inserted(kinetic_energy(i));
+            ledger_->add_gravity_work(0.5 * dt_ * gravity_.dot(v) / p_.inv_mass[i]);
+        }
     }
 
     /// Forms a parallel bond (a model whose cohesion is one) between every pair of live particles closer than
@@ -154,17 +182,14 @@ public:
         }
         return e;
     }
+    /// Kinetic energy of particle i [J].
+    double kinetic_energy(std::size_t i) const {
+        return 0.5 * p_.v[i].squaredNorm() / p_.inv_mass[i] + 0.5 * p_.w[i].squaredNorm() / p_.inv_inertia[i];
+    }
 
     void step() {
-        kick<true>();
-        cylinder_.bottom += dt_ * cylinder_.velocity;
-        time_ += dt_;
-        ++steps_;
-        particle_steps_ += static_cast<double>(alive_);
-        remove_fallen();
-        if (need_rebuild_ || moved_beyond_skin()) rebuild();
-        compute_forces();
-        kick<false>();
+        if (ledger_) step_with<true>();
+        else step_with<false>();
     }
 
     /// Compacts the arrays to the live particles (indices change; histories follow their pairs).
@@ -217,6 +242,82 @@ public:
     }
 
 private:
+    template <bool Ledger>
+    void step_with() {
+        kick<true>();
+        cylinder_.bottom += dt_ * cylinder_.velocity;
+        time_ += dt_;
+        ++steps_;
+        particle_steps_ += static_cast<double>(alive_);
+        remove_fallen();
+        if (need_rebuild_ || moved_beyond_skin()) rebuild();
+        compute_forces<Ledger>();
+        kick<false>();
+        if constexpr (Ledger) {
+            ledger_pass(dt_);
+            if (steps_ % ledger_check_every_ == 0) check_energy();
+        }
+    }
+
+    // ---- the energy ledger (on only) ------------------------------------------------------------------
+    /// The contacts' and gravity's powers at the synchronized velocities, times `weight` [s].
+    void ledger_pass(double weight) {
+        EnergyLedger& ledger = *ledger_;
+        for (const LedgerRecord& r : records_)
+            if (r.active) ledger.add(r, p_.v[r.i], p_.w[r.i], p_.v[r.j], p_.w[r.j]);
+        for (const LedgerRecord& r : wall_records_)
+            if (r.active) ledger.add(r, p_.v[r.i], p_.w[r.i], r.wall_velocity, Vec3::Zero());
+        double gravity = 0;
+        for (std::size_t i = 0; i < p_.size(); ++i)
+            if (p_.alive[i]) gravity += gravity_.dot(p_.v[i]) / p_.inv_mass[i];
+        ledger.add_gravity_power(gravity);
+        ledger.end_pass(weight, dt_);
+    }
+    /// After a force evaluation: the contacts' stored energies and the step's jumps (in record order).
+    void ledger_gather() {
+        double stored[4] = {0, 0, 0, 0}, jump = 0;
+        for (const auto* list : {&records_, &wall_records_})
+            for (const LedgerRecord& r : *list) {
+                jump += r.jump;
+                if (!r.active) continue;
+                for (int c = 0; c < 4; ++c) stored[c] += r.stored[c];
+            }
+        ledger_->set_stored(stored[0], stored[1], stored[2], stored[3]);
+        ledger_->add_jump(jump);
+    }
+    void check_energy() {
+        const double created = ledger_->check(kinetic_energy());
+        if (created > ledger_->tolerance())
+            throw Unstable("energy was created: " + std::to_string(created * 100) + " % of the energy put in by t = " +
+                           std::to_string(time_) + " s (tolerance " + std::to_string(ledger_->tolerance() * 100) +
+                           " %): " + ledger_->why());
+    }
+    /// The ledger's record of a contact with force `c` and energy terms `e` (j < 0: a wall moving at wall_v).
+    static void fill_record(LedgerRecord& r, int i, int j, double ri, double rj, const Vec3& n, const Vec3& wall_v,
+                            const ContactForce& c, const ContactEnergy& e) {
+        r = LedgerRecord{};
+        r.jump = e.jump;
+        r.i = i;
+        r.j = j;
+        r.ri = ri;
+        r.rj = rj;
+        r.n = n;
+        r.wall_velocity = wall_v;
+        if (!c.active) return;
+        r.active = true;
+        r.exact = e.normal_exact;
+        r.normal_force = e.normal_force;
+        r.rest_force = c.normal - e.normal_force;
+        r.damping_force = e.damping_force;
+        r.hysteresis_force = e.hysteresis_force;
+        r.tangential = c.tangential;
+        r.rolling = c.rolling_moment;
+        r.stored[0] = e.stored_normal;
+        r.stored[1] = e.stored_cohesion;
+        r.stored[2] = e.stored_tangential;
+        r.stored[3] = e.stored_rolling;
+    }
+
     /// Particle i starts afresh: no spin, no force, no wall contacts; its pairs are rebuilt.
     void restart(std::size_t i) {
         p_.w[i].setZero();
@@ -350,7 +451,9 @@ private:
 
     // `flatten`: inline the whole law and Eigen's small-vector algebra into the loop body; GCC otherwise
     // stops inlining in the files that compile many models at once, which halves the speed.
-    /// One pair's contact, written to its slot (pure with respect to everything but the pair's history).
+    /// One pair's contact, written to its slot (pure with respect to everything but the pair's history); with
+    /// Ledger also to its ledger record.
+    template <bool Ledger>
     [[gnu::flatten]] void pair_contact(std::size_t k, Slot& out) {
         const int i = pair_i_[k], j = pair_j_[k];
         const Vec3 d = p_.x[j] - p_.x[i];
@@ -367,6 +470,10 @@ private:
             }
             out.active = 0;
             out.impact_speed = 0;
+            if constexpr (Ledger) {
+                records_[k].active = false;
+                records_[k].jump = 0;
+            }
             return;
         }
         const bool onset = !reach_[k];
@@ -382,10 +489,12 @@ private:
         const Vec3 w_rel = p_.w[i] - p_.w[j];
         kin.w_roll = w_rel - w_rel.dot(kin.n) * kin.n;
         kin.dt = dt_;
-        const ContactForce c = Model::force(prm, hist_[k], kin);
+        ContactEnergy energy;
+        const ContactForce c = Model::template force<Ledger>(prm, hist_[k], kin, &energy);
+        if constexpr (Ledger) fill_record(records_[k], i, j, ri, rj, kin.n, Vec3::Zero(), c, energy);
         if constexpr (Model::has_bond) {
             if (bonded) {
-                bond_contact(out, k, i, j, prm, kin, c);
+                bond_contact<Ledger>(out, k, i, j, prm, kin, c);
                 return;
             }
         }
@@ -402,6 +511,7 @@ private:
     }
 
     /// A bonded pair: the contact's force `c` plus the bond's (contact point mid-gap, lever arms R_i - s/2).
+    template <bool Ledger>
     void bond_contact(Slot& out, std::size_t k, int i, int j, const Params& prm, const Kinematics& kin, const ContactForce& c) {
         const double ri = p_.radius[i], rj = p_.radius[j];
         Vec3 force = Vec3::Zero(), torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
@@ -418,6 +528,13 @@ private:
             const Vec3 lever_b = m.k.n.cross(b.tangential);
             torque_i += m.lever_1 * lever_b + b.moment;
             torque_j += m.lever_2 * lever_b - b.moment;
+            if constexpr (Ledger) {
+                LedgerRecord& r = records_[k];
+                r.active = r.bond = true;
+                r.bond_force = -b.normal * m.k.n + b.tangential;
+                r.bond_torque_i = m.lever_1 * lever_b + b.moment;
+                r.bond_torque_j = m.lever_2 * lever_b - b.moment;
+            }
         }
         out.active = c.active || b.bonded;
         out.force = force;
@@ -426,9 +543,11 @@ private:
         out.overlap_ratio = kin.s / std::min(ri, rj);
     }
 
-    /// A particle against a wall (closest point q, wall velocity), written to f and torque of i.
+    /// A particle against a wall (closest point q, wall velocity), written to f and torque of i; with Ledger
+    /// also to `record`.
+    template <bool Ledger>
     [[gnu::flatten]] void wall_contact(std::size_t i, const Vec3& q, const Vec3& wall_v, const Params& prm, History& h, char& reached,
-                      double& worst, double& impact) {
+                      double& worst, double& impact, [[maybe_unused]] LedgerRecord* record) {
         const Vec3 d = q - p_.x[i];
         const double ri = p_.radius[i];
         const double reach = ri + Model::range(prm);
@@ -452,16 +571,23 @@ private:
         kin.v_t = v_rel - kin.s_dot * kin.n;
         kin.w_roll = p_.w[i] - p_.w[i].dot(kin.n) * kin.n;
         kin.dt = dt_;
-        const ContactForce c = Model::force(prm, h, kin);
+        ContactEnergy energy;
+        const ContactForce c = Model::template force<Ledger>(prm, h, kin, &energy);
+        if constexpr (Ledger) fill_record(*record, static_cast<int>(i), -1, ri, 0, kin.n, wall_v, c, energy);
         if (!c.active) return;
         p_.f[i] += -c.normal * kin.n + c.tangential;
         p_.torque[i] += ri * kin.n.cross(c.tangential) + c.rolling_moment;
         worst = std::max(worst, kin.s / ri);
     }
 
+    template <bool Ledger>
     void compute_forces() {
         const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
         const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair_i_.size());
+        if constexpr (Ledger) {
+            records_.resize(pair_i_.size());
+            wall_records_.resize(2 * p_.size());
+        }
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             p_.f[i].setZero();
             p_.torque[i].setZero();
@@ -482,13 +608,13 @@ private:
         if (threads() == 1) {
             for (std::ptrdiff_t k = 0; k < m; ++k) {  // same arithmetic, same order, one pass, no stored slot
                 Slot s;
-                pair_contact(static_cast<std::size_t>(k), s);
+                pair_contact<Ledger>(static_cast<std::size_t>(k), s);
                 gather(k, s);
             }
         } else {  // the slots (88 bytes a pair) exist only for a run on several threads
             slot_.resize(pair_i_.size());
 #pragma omp parallel for schedule(static)
-            for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact(static_cast<std::size_t>(k), slot_[k]);
+            for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact<Ledger>(static_cast<std::size_t>(k), slot_[k]);
             for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
@@ -499,23 +625,31 @@ private:
         const double cyl_lo = cylinder_.bottom - wall_reach, cyl_hi = cylinder_.bottom + cylinder_.height + wall_reach;
 #pragma omp parallel for schedule(static) reduction(max : worst, impact)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if constexpr (Ledger)
+                for (int w = 0; w < 2; ++w) {
+                    wall_records_[2 * i + w].active = false;
+                    wall_records_[2 * i + w].jump = 0;
+                }
             if (!p_.alive[i]) continue;
             const int sp = p_.species[i];
             const Vec3& x = p_.x[i];
             const double r2 = x.x() * x.x() + x.y() * x.y();
             if (cylinder_.present && x.z() > cyl_lo && x.z() < cyl_hi && r2 > inner2 && r2 < outer2)
-                wall_contact(i, cylinder_.closest(x), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst, impact);
+                wall_contact<Ledger>(i, cylinder_.closest(x), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst, impact,
+                                     Ledger ? &wall_records_[2 * i] : nullptr);
             else if (cyl_reach_[i]) {
                 cyl_hist_[i] = History{};
                 cyl_reach_[i] = 0;
             }
             if (x.z() < wall_reach)
-                wall_contact(i, base_.closest(x), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst, impact);
+                wall_contact<Ledger>(i, base_.closest(x), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst, impact,
+                                     Ledger ? &wall_records_[2 * i + 1] : nullptr);
             else if (base_reach_[i]) {
                 base_hist_[i] = History{};
                 base_reach_[i] = 0;
             }
         }
+        if constexpr (Ledger) ledger_gather();
         peak_overlap_ = std::max(peak_overlap_, worst);
         peak_impact_ = std::max(peak_impact_, impact);
         if (impact_limit_ > 0 && impact > impact_limit_)
@@ -553,6 +687,11 @@ private:
     std::vector<Vec3> x_at_build_;
     std::vector<History> cyl_hist_, base_hist_;
     std::vector<char> cyl_reach_, base_reach_;
+    // the energy ledger, when on: its sums, and each contact's record at the last force evaluation
+    std::optional<EnergyLedger> ledger_;
+    long ledger_check_every_ = 1;
+    std::vector<LedgerRecord> records_;       // per pair
+    std::vector<LedgerRecord> wall_records_;  // per particle: cylinder, base
 };
 
 }  // namespace soildem

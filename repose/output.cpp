@@ -68,6 +68,27 @@ nlohmann::json result_json(const ReposeResult& r) {
         j["benchmark_wall_time_s"] = r.benchmark_wall_time;
         j["benchmark_particle_steps_per_s"] = r.benchmark_particle_steps_per_s;
     }
+    if (r.energy) {  // the ledger's fields only when it was on, so a run without it writes what it always did
+        const EnergyTerms& e = *r.energy;
+        j["energy_balance_error"] = e.balance_error;
+        j["energy_balance_residual_J"] = e.residual;
+        j["energy_largest_creation"] = e.largest_creation;
+        j["energy_gravity_work_J"] = e.gravity_work;
+        j["energy_wall_work_J"] = e.wall_work;
+        j["energy_inserted_kinetic_J"] = e.inserted_kinetic;
+        j["energy_kinetic_start_J"] = e.kinetic_start;
+        j["energy_kinetic_end_J"] = e.kinetic_end;
+        j["energy_stored_normal_J"] = e.stored_normal;
+        j["energy_stored_cohesion_J"] = e.stored_cohesion;
+        j["energy_stored_tangential_J"] = e.stored_tangential;
+        j["energy_stored_rolling_J"] = e.stored_rolling;
+        j["energy_normal_damping_J"] = e.damping;
+        j["energy_normal_hysteresis_J"] = e.hysteresis;
+        j["energy_friction_J"] = e.friction;
+        j["energy_rolling_J"] = e.rolling;
+        j["energy_cohesion_J"] = e.cohesion;
+        j["energy_removed_kinetic_J"] = e.removed_kinetic;
+    }
     return j;
 }
 

@@ -106,6 +106,13 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
     engine.cylinder().height = g.cylinder_height + 4 * d_max;  // a short funnel above the rim while filling
     engine.base().radius = 0.5 * g.base_diameter;
     engine.set_floor(-3 * d_mean);
+    if (cfg.numerics.energy_ledger)
+        engine.enable_energy_ledger(cfg.numerics.energy_tolerance,
+                                    std::string("the time step is too large for the stiffness: lower numerics.dt or raise "
+                                                "numerics.steps_per_contact") +
+                                        (is_hertzian(Model::Normal::info) ? " (a Hertz contact: or raise numerics.design_speed)" : "") +
+                                        ", or raise numerics.energy_tolerance",
+                                    check);
     engine.prime();
 
     auto report = [&](const std::string& stage, double e) {
@@ -120,6 +127,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
         res.neighbour_rebuilds = engine.rebuilds();
         res.neighbour_pairs = engine.pairs();
         res.contacts = engine.contacts();
+        if (engine.energy_ledger_on()) res.energy = engine.energy_terms();
         res.simulated_time = engine.time();
         res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
         res.particle_steps_per_s = res.wall_time > 0 ? engine.particle_steps() / res.wall_time : 0;

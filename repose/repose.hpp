@@ -4,11 +4,13 @@
 #pragma once
 
 #include "config.hpp"
+#include "energy_ledger.hpp"
 #include "measure.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +47,7 @@ struct ReposeResult {
     long neighbour_rebuilds = 0;          ///< Verlet-list rebuilds over the run
     std::size_t neighbour_pairs = 0;      ///< pairs in the list at the end
     std::size_t contacts = 0;             ///< pairs exerting a force at the end
+    std::optional<EnergyTerms> energy;    ///< the energy ledger at the end (numerics.energy_ledger only)
     // the benchmark case (numerics.benchmark_steps > 0): the settled fill, timed for a fixed number of steps
     double benchmark_wall_time = 0;       ///< [s]
     double benchmark_particle_steps_per_s = 0;

@@ -6,6 +6,7 @@
 //   distance >= 0 [m], g = 9.81 m/s^2.
 // Work to separate from contact: W = F_a delta_a (the force is a step of height F_a and width delta_a).
 // Friction: the pull-off force F_a raises the Coulomb cap to mu (F_total + 2 F_a) = mu (F_n + F_a).
+// Energy (the ledger): the potential -F_a (s + delta_a) within the range, 0 beyond it.
 // History: none.
 #pragma once
 
@@ -31,6 +32,10 @@ struct ConstantCohesion {
     static CohesionForce force(const Params& p, History&, const Kinematics& k) {
         if (k.s <= -p.distance || (k.s <= 0 && p.distance == 0)) return {};
         return {-p.force, p.force, false};
+    }
+    static double potential(const Params& p, double s) {
+        if (s <= -p.distance || (s <= 0 && p.distance == 0)) return 0;
+        return -p.force * (s + p.distance);
     }
 };
 

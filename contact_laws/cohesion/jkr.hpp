@@ -26,14 +26,23 @@
 //   sticking speed follows from both (verification/tests/test_jkr.cpp, against an independent integration).
 //   Refused with LSD (the rule, from the traits).
 // Friction: the cap becomes mu (F_total + 2 F_c) (Thornton & Yin 1991), positive through the neck.
+// Energy (the ledger): the JKR force is conservative along the stable branch, with the potential
+//   U(a) = int F ds = 8 E* a^5/(15 R*^2) - (4/3) sqrt(2 pi w E*) a^(7/2)/R* + pi w a^2   (U = 0 at a = 0),
+//   U(a_0) = -0.3 x_0 E* c^3 R* at snap-in (s = 0) and U(a_f) = +0.05 x_f E* c^3 R* at the break (s = s_f),
+//   x = sqrt(a), c = sqrt(2 pi w/E*). The loop's loss is what appears at snap-in (-U(a_0) > 0) and what vanishes
+//   at the break (U(a_f)): the ledger books these as cohesion dissipation. On HSD the dashpot c(a) s_dot is the
+//   rest of the force; on HLS the spring's own terms (hysteretic_linear_spring.hpp) plus JKR's excess potential
+//   U(a) - (2/5) K_hz s+^(5/2).
 // History: whether the neck exists, and sqrt(a) from the last step (Newton's start).
 #pragma once
 
+#include "../energy.hpp"
 #include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
 #include "../normal/hertz_spring_dashpot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace soildem {
@@ -155,6 +164,38 @@ struct JohnsonKendallRoberts {
         const double sp = std::max(k.s, 0.0);
         const double f = 4 * p.young_eff * x3 * x3 / (3 * p.radius_eff) - p.adhesion * x3 - p.k_hertz * sp * std::sqrt(sp);
         return {f, p.pull_off, true};
+    }
+
+    /// U(a) at x = sqrt(a) [J] (the header's potential; 8/15 E x^10/R^2 - (2/3)(2 E c) x^7/R + (E c^2/2) x^4).
+    static double potential(const Params& p, double x) {
+        const double e = p.young_eff, r = p.radius_eff, x2 = x * x, x4 = x2 * x2, x7 = x4 * x2 * x;
+        return 8.0 / 15.0 * e * x7 * x2 * x / (r * r) - 2.0 / 3.0 * p.adhesion * x7 / r + 0.5 * e * p.c * p.c * x4;
+    }
+
+    /// The ledger's terms: `before` and `after` the step's history, `hn` the normal law's, `f` the whole force.
+    template <class Normal>
+    static NormalEnergy energy(const Params& p, const History& before, const History& after, const Kinematics& k,
+                               const typename Normal::Params& pn, const typename Normal::History& hn, double f) {
+        NormalEnergy e;
+        if (!before.neck && after.neck) e.jump = potential(p, p.x_touch);
+        if (before.neck && !after.neck) e.jump = -potential(p, p.x_branch);
+        if constexpr (is_hertzian(Normal::info)) {
+            if (!after.neck) return e;
+            const double x = after.x, x3 = x * x * x;
+            e.stored = potential(p, x);
+            e.damping_force = f - (4 * p.young_eff * x3 * x3 / (3 * p.radius_eff) - p.adhesion * x3);
+            e.stiffness = 2 * p.young_eff * x * x;
+        } else {
+            const NormalEnergy spring = Normal::energy(pn, hn, k, 0.0);
+            e.stored = spring.stored;
+            e.hysteresis_force = spring.hysteresis_force;
+            e.stiffness = spring.stiffness;
+            if (after.neck) {
+                const double sp = std::max(k.s, 0.0);
+                e.stored += potential(p, after.x) - 0.4 * p.k_hertz * sp * sp * std::sqrt(sp);
+            }
+        }
+        return e;
     }
 };
 

@@ -6,6 +6,7 @@
 //   and on into the overlap. Work to separate from s = 0: W = k_a K delta_a^2 / 2.
 // Parameters: k_a stiffness fraction in [0, 1], delta_a adhesive distance >= 0 [m].
 // Friction: F_a raises the Coulomb cap as the pull-off force (cap mu (F_total + 2 F_a)).
+// Energy (the ledger): the potential -k_a K (s + delta_a)^2 / 2 within the range, 0 beyond it.
 // History: none.
 #pragma once
 
@@ -33,6 +34,10 @@ struct LinearCohesion {
         if (reach <= 0) return {};
         const double f = p.stiffness * reach;
         return {-f, f, false};
+    }
+    static double potential(const Params& p, double s) {
+        const double reach = s + p.distance;
+        return reach > 0 ? -0.5 * p.stiffness * reach * reach : 0.0;
     }
 };
 

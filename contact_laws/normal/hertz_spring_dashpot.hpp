@@ -10,9 +10,12 @@
 // alpha = sqrt(5) (-ln eps)/sqrt(pi^2 + ln^2 eps) (Antypov & Elliott 2011); the clip raises eps at that alpha.
 // Parameters: E* [Pa] and R* [m] (mixed from the two bodies), m* [kg], eps in (0, 1].
 // Elastic tangent stiffness handed on: dF/ds = (3/2) K_hz sqrt(s) = 2 E* a, a = sqrt(R* s).
+// Energy (the ledger): stored (2/5) K_hz s^(5/2); the dashpot is the rest of the force, F - K_hz s^(3/2)
+// (where the clip holds F at 0, -K_hz s^(3/2)).
 // History: none.
 #pragma once
 
+#include "../energy.hpp"
 #include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
@@ -57,6 +60,13 @@ struct HertzSpringDashpot {
         double f = p.k_hertz * k.s * root + p.damping * quarter * k.s_dot;
         if (f < 0) f = 0;
         return {f, 1.5 * p.k_hertz * root, true};
+    }
+
+    /// The ledger's terms for the force `f` this law returned at k.s.
+    static NormalEnergy energy(const Params& p, const History&, const Kinematics& k, double f) {
+        if (k.s <= 0) return {};
+        const double elastic = p.k_hertz * k.s * std::sqrt(k.s);
+        return {.stored = 0.4 * elastic * k.s, .damping_force = f - elastic, .stiffness = 1.5 * p.k_hertz * std::sqrt(k.s)};
     }
 };
 

@@ -8,9 +8,14 @@
 // Closed forms (lambda = 0): eps = sqrt(K1/K2), s_max = v sqrt(m*/K1), residual overlap
 //   s0 = s_max (1 - K1/K2), t_c = (pi/2)(sqrt(m*/K1) + sqrt(m*/K2)), all independent of v.
 // Parameters: K [N/m], eps (0, 1], lambda = `hls_floor` in [0, 1) (Rocky's floor, open; 0 = Walton-Braun).
+// Energy (the ledger): stored F^2/(2 K2), the energy the K2 line returns on unloading to F = 0 (exact for
+//   lambda = 0; with a floor lambda > 0 the unloading ends on the floor line and this overstates it). On the
+//   loading branch dF = K1 ds, so of the power F s_dot the part F (1 - K1/K2) s_dot is the loop's dissipation;
+//   on a K2 line nothing is dissipated.
 // History: previous force and overlap; reset when the overlap is lost (s <= 0).
 #pragma once
 
+#include "../energy.hpp"
 #include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
@@ -70,6 +75,15 @@ struct HystereticLinearSpring {
         h.force = f;
         h.overlap = k.s;
         return {f, on_loading_branch ? p.k_load : p.k_unload, true};
+    }
+
+    /// The ledger's terms at the state `h` this law left (h.force is the force it returned).
+    static NormalEnergy energy(const Params& p, const History& h, const Kinematics& k, double) {
+        if (k.s <= 0) return {};
+        const double f = h.force;
+        const bool loading = f > 0 && f >= p.k_load * k.s * (1 - 1e-12);
+        return {.stored = 0.5 * f * f / p.k_unload, .hysteresis_force = loading ? f * (1 - p.k_load / p.k_unload) : 0.0,
+                .stiffness = loading ? p.k_load : p.k_unload};
     }
 };
 

@@ -12,9 +12,12 @@
 //               (Schwager & Poeschel 2007). The damping is then solved so the realised restitution is
 //               still the requested eps: eps = exp(-beta t_c), t_c = (pi - atan2(2 beta w, w^2 - beta^2))/w,
 //               beta = C/(2 m*), w = sqrt(w0^2 - beta^2). Reachable for eps > e^-2 only.
+// Energy (the ledger): stored K s^2/2; the dashpot is the rest of the force, F - K s (with the clip, -K s
+// where the clip holds the force at 0).
 // History: none.
 #pragma once
 
+#include "../energy.hpp"
 #include "../law_info.hpp"
 #include "../kinematics.hpp"
 #include "../material.hpp"
@@ -53,6 +56,12 @@ struct LinearSpringDashpot {
         double f = p.stiffness * k.s + p.damping * k.s_dot;
         if (p.clip && f < 0) f = 0;
         return {f, p.stiffness, true};
+    }
+
+    /// The ledger's terms for the force `f` this law returned at k.s.
+    static NormalEnergy energy(const Params& p, const History&, const Kinematics& k, double f) {
+        if (k.s <= 0) return {};
+        return {.stored = 0.5 * p.stiffness * k.s * k.s, .damping_force = f - p.stiffness * k.s, .stiffness = p.stiffness};
     }
 };
 

@@ -10,6 +10,7 @@
 // k_n is the normal tangent stiffness, N the normal load, I_r the pair's rolling inertia, eta_r the
 // fraction of critical damping (`rolling_damping_ratio`, default 1: a pile comes to rest without rocking;
 // Ai et al. used 0.3). Parameters: mu_r, eta_r. History: the spring moment; reset when the contact ends.
+// Energy (the ledger): the spring stores |M_k|^2/(2 K_r) at the current K_r.
 #pragma once
 
 #include "../law_info.hpp"
@@ -49,6 +50,11 @@ struct ElasticPlasticRolling {
         const double total2 = m.squaredNorm();
         if (total2 > limit * limit) m *= limit / std::sqrt(total2);
         return m;
+    }
+    /// The spring's stored energy at the state `h` this law left [J].
+    static double stored(const Params& p, const History& h, const NormalLoad& load) {
+        const double kr = 2.25 * load.stiffness * p.mu * p.mu * p.radius * p.radius;
+        return kr > 0 ? 0.5 * h.moment.squaredNorm() / kr : 0.0;
     }
 };
 

@@ -11,6 +11,7 @@
 //   it began with (found by the verification suite: +3.6e-4 E0 at mu = 0.5, 15 deg, HSD; cf. Thornton et al.
 //   2011 and LAMMPS `mindlin_rescale`). A rising K_t is left alone (it cannot create energy).
 // Parameters: r_K = `tangential_stiffness_ratio` (> 0, default 1), mu_s, mu_d (>= 0, mu_d <= mu_s).
+// Energy (the ledger): the spring stores |F|^2/(2 K_t) (exact for the linear spring at its current K_t).
 // History: the spring force vector, the last K_t and whether the contact slid; reset when the contact ends.
 #pragma once
 
@@ -48,6 +49,10 @@ struct LinearSpringCoulomb {
         if (h.sliding) trial *= p.mu_dynamic * load.cap / std::sqrt(size2);
         h.force = trial;
         return trial;
+    }
+    /// The spring's stored energy at the state `h` this law left [J].
+    static double stored(const Params&, const History& h, const NormalLoad&) {
+        return h.stiffness > 0 ? 0.5 * h.force.squaredNorm() / h.stiffness : 0.0;
     }
 };
 

@@ -52,6 +52,9 @@
 // up and down, Chung & Ooi 2011 test 4 against an exact Cattaneo-Mindlin spring-row integration, the method of
 // dimensionality reduction of Popov & Hess 2015).
 // mu is mu_s while the contact sticks, mu_d once it slides. Pairs only with HSD (compatibility rule).
+// Energy (the ledger; no closed form on a Masing branch under a varying load): stored |F_el|^2/(2 k_t0), F_el the
+//   elastic force, k_t0 = 8 G* a the initial stiffness - exact for small displacements, a lower bound otherwise
+//   (the virgin curve to the slip limit stores (3/5) mu N delta_max against this 1/3 mu N delta_max).
 // Parameters: G*, E* [Pa] (mixed), m* [kg], mu_s, mu_d, eps.
 #pragma once
 
@@ -258,6 +261,13 @@ struct MindlinDeresiewicz {
         const double size2 = f.squaredNorm();
         if (size2 > cap * cap) f *= cap / std::sqrt(size2);
         return f;
+    }
+    /// The approximate stored energy |F_el|^2/(2 k_t0) at the state `h` this law left [J].
+    static double stored(const Params&, const History& h, const NormalLoad&) {
+        if (h.cap <= 0 || h.limit <= 0) return 0;
+        const double kt0 = 1.5 * h.cap / h.limit;
+        const double f = h.cap * elastic(h, h.limit).fraction.norm();
+        return 0.5 * f * f / kt0;
     }
 };
 

@@ -21,3 +21,6 @@ soildem_boost_test(TARGET test_input_fuzz NAME input_fuzz SOURCE test_input_fuzz
 
 # Impact speeds against free fall and closing speed, the design-speed check, the lattice fill's count (a few s)
 soildem_boost_test(TARGET test_impacts NAME impacts SOURCE test_impacts.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)
+
+# The energy ledger: closed forms on tiny set-ups, its creation check, a reduced run with it on and off (~10 s)
+soildem_boost_test(TARGET test_energy NAME energy SOURCE test_energy.cpp LIBS soildem_repose LABEL repose TIMEOUT 120)
