@@ -112,6 +112,13 @@ struct Combination {
         return out;
     }
 
+    /// The stored energy a history holds by itself, whatever the overlap (a JKR neck's; 0 for the others, whose
+    /// stored energy needs an overlap): what vanishes when the engine resets a history the law did not end.
+    static double held_energy(const Params& p, const History& h) {
+        if constexpr (requires { Cohesion::held(p.cohesion, h.cohesion); }) return Cohesion::held(p.cohesion, h.cohesion);
+        else return 0;
+    }
+
     /// The normal and cohesion slots' energy terms (the ledger only); a law without an energy function leaves
     /// its terms at 0 and, in the normal slot, normal_exact false.
     static void normal_energy(const Params& p, const History& h, const typename Cohesion::History& cohesion_before,

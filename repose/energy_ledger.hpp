@@ -16,7 +16,10 @@
 //         D_friction, D_rolling  each channel's work less the change of its stored energy (a residual)
 //         D_cohesion  the cohesion channel's work less the change of its potential, plus JKR's snap-in and break
 //                     losses (parallel bonds: their work, nothing stored counted)
-//         E_removed   the kinetic energy of particles removed (spilled below the floor, trimmed off the fill)
+//         E_removed   the kinetic energy of particles removed (spilled below the floor, trimmed off the fill) and
+//                     what their contacts stored then (a JKR neck holds a negative energy: pulling it out costs)
+//   jumps  a JKR neck's stored energy appears at snap-in and vanishes at its break (in the law, or when the engine
+//          ends the contact out of reach): booked as cohesion dissipation
 //   balance residual = W_gravity + W_walls + E_inserted - dKE - dU - sum D - E_removed,
 //           energy_balance_error = residual / (|W_gravity| + |W_walls| + E_inserted + KE_start + U_start): the
 //           energy put in, or there at the start (0 in a repose run, which starts empty).
@@ -44,7 +47,8 @@ struct EnergyTerms {
     double stored_start = 0, stored_end = 0;
     double stored_normal = 0, stored_cohesion = 0, stored_tangential = 0, stored_rolling = 0;  ///< at the end
     double damping = 0, hysteresis = 0, friction = 0, rolling = 0, cohesion = 0;
-    double removed_kinetic = 0;
+    double removed_kinetic = 0;  ///< kinetic energy of the particles removed [J]
+    double removed_stored = 0;   ///< what their contacts stored when they left [J] (< 0: a JKR neck's well)
     double residual = 0;       ///< in - dKE - dU - D - removed [J]
     double scale = 0;          ///< |W_gravity| + |W_walls| + E_inserted + the energy at the start (KE + U) [J]
     double balance_error = 0;  ///< residual / scale (0 when nothing was put in)
@@ -105,7 +109,11 @@ public:
     /// Work done outside the passes: gravity over a placed particle's first half step [J].
     void add_gravity_work(double w) { total_[gravity] += w; }
     void add_inserted(double e) { inserted_ += e; }
-    void add_removed(double e) { removed_ += e; }
+    /// A particle removed: its kinetic energy and what its contacts stored, per channel [J].
+    void add_removed(double kinetic, const double (&stored)[4]) {
+        removed_ += kinetic;
+        for (int c = 0; c < 4; ++c) removed_stored_[c] += stored[c];
+    }
     void add_jump(double e) { jumps_ += e; }
     /// The stored energies of every contact at the last force evaluation.
     void set_stored(double normal_j, double cohesion_j, double tangential_j, double rolling_j) {
@@ -127,6 +135,7 @@ public:
         t.wall_work = work(walls);
         t.inserted_kinetic = inserted_;
         t.removed_kinetic = removed_;
+        t.removed_stored = removed_stored_[0] + removed_stored_[1] + removed_stored_[2] + removed_stored_[3];
         t.kinetic_start = kinetic_start_;
         t.kinetic_end = kinetic;
         t.stored_normal = stored_[0];
@@ -137,13 +146,14 @@ public:
         t.stored_start = stored_start_[0] + stored_start_[1] + stored_start_[2] + stored_start_[3];
         t.damping = work(damping);
         t.hysteresis = work(hysteresis) + work(residual_normal);  // a residual normal law: nothing stored counted
-        t.friction = work(tangential) - (stored_[2] - stored_start_[2]);
-        t.rolling = work(rolling) - (stored_[3] - stored_start_[3]);
+        // a residual channel's removed contacts left with their particle, not dissipated
+        t.friction = work(tangential) - (stored_[2] - stored_start_[2]) - removed_stored_[2];
+        t.rolling = work(rolling) - (stored_[3] - stored_start_[3]) - removed_stored_[3];
         // the jumps are part of the stored normal energy's change but no work: what appeared was taken from the
         // cohesion's loss, what vanished was lost
-        t.cohesion = work(cohesion) - (stored_[1] - stored_start_[1]) - jumps_;
+        t.cohesion = work(cohesion) - (stored_[1] - stored_start_[1]) - removed_stored_[1] - jumps_;
         t.residual = t.input() - (t.kinetic_end - t.kinetic_start) - (t.stored_end - t.stored_start) - t.dissipated() -
-                     t.removed_kinetic;
+                     t.removed_kinetic - t.removed_stored;
         t.scale = std::abs(t.gravity_work) + std::abs(t.wall_work) + t.inserted_kinetic + t.kinetic_start + t.stored_start;
         t.balance_error = t.scale > 0 ? t.residual / t.scale : 0.0;
         t.largest_creation = largest_creation_;
@@ -165,6 +175,7 @@ private:
     double inserted_ = 0, removed_ = 0, jumps_ = 0;
     double kinetic_start_ = 0;
     double stored_[4] = {0, 0, 0, 0}, stored_start_[4] = {0, 0, 0, 0};  // normal, cohesion, tangential, rolling
+    double removed_stored_[4] = {0, 0, 0, 0};  // what removed particles' contacts held
     double largest_creation_ = 0;
 };
 

@@ -125,7 +125,7 @@ public:
     /// Removes particle i (e.g. trimming the fill); its contacts end.
     void remove(std::size_t i) {
         if (!p_.alive[i]) return;
-        if (ledger_) ledger_->add_removed(kinetic_energy(i));
+        if (ledger_) remove_from_ledger(i);
         p_.alive[i] = 0;
         --alive_;
         p_.v[i].setZero();
@@ -134,7 +134,7 @@ public:
 
     /// Brings a removed (or not yet inserted) particle i into the run at x with velocity v.
     void place(std::size_t i, const Vec3& x, const Vec3& v) {
-        if (ledger_ && p_.alive[i]) ledger_->add_removed(kinetic_energy(i));
+        if (ledger_ && p_.alive[i]) remove_from_ledger(i);
         if (!p_.alive[i]) ++alive_;
         p_.alive[i] = 1;
         p_.x[i] = x;
@@ -284,6 +284,24 @@ private:
             }
         ledger_->set_stored(stored[0], stored[1], stored[2], stored[3]);
         ledger_->add_jump(jump);
+    }
+    /// A particle leaves: its kinetic energy and what its contacts stored (at the last force evaluation, whose
+    /// records still index the current pair list) go out with it; the records are closed so none counts twice.
+    void remove_from_ledger(std::size_t i) {
+        double stored[4] = {0, 0, 0, 0};
+        const auto take = [&](LedgerRecord& r) {
+            if (!r.active) return;
+            for (int c = 0; c < 4; ++c) stored[c] += r.stored[c];
+            r.active = false;
+        };
+        if (records_.size() == pair_i_.size())
+            for (LedgerRecord& r : records_)
+                if (r.i == static_cast<int>(i) || r.j == static_cast<int>(i)) take(r);
+        if (wall_records_.size() == 2 * p_.size()) {
+            take(wall_records_[2 * i]);
+            take(wall_records_[2 * i + 1]);
+        }
+        ledger_->add_removed(kinetic_energy(i), stored);
     }
     void check_energy() {
         const double created = ledger_->check(kinetic_energy());
@@ -464,16 +482,16 @@ private:
         bool bonded = false;  // a bonded pair is kept at any gap (it breaks in tension within the range)
         if constexpr (Model::has_bond) bonded = Model::bonded(hist_[k]);
         if (dist2 >= reach * reach && !bonded) {
+            if constexpr (Ledger) {
+                records_[k].active = false;
+                records_[k].jump = reach_[k] ? -Model::held_energy(prm, hist_[k]) : 0.0;
+            }
             if (reach_[k]) {
                 hist_[k] = History{};
                 reach_[k] = 0;
             }
             out.active = 0;
             out.impact_speed = 0;
-            if constexpr (Ledger) {
-                records_[k].active = false;
-                records_[k].jump = 0;
-            }
             return;
         }
         const bool onset = !reach_[k];
@@ -554,6 +572,7 @@ private:
         const double dist2 = d.squaredNorm();
         if (dist2 >= reach * reach || dist2 == 0) {
             if (reached) {
+                if constexpr (Ledger) record->jump = -Model::held_energy(prm, h);
                 h = History{};
                 reached = 0;
             }
@@ -638,6 +657,7 @@ private:
                 wall_contact<Ledger>(i, cylinder_.closest(x), cyl_v, cyl_params_[sp], cyl_hist_[i], cyl_reach_[i], worst, impact,
                                      Ledger ? &wall_records_[2 * i] : nullptr);
             else if (cyl_reach_[i]) {
+                if constexpr (Ledger) wall_records_[2 * i].jump = -Model::held_energy(cyl_params_[sp], cyl_hist_[i]);
                 cyl_hist_[i] = History{};
                 cyl_reach_[i] = 0;
             }
@@ -645,6 +665,7 @@ private:
                 wall_contact<Ledger>(i, base_.closest(x), Vec3::Zero(), base_params_[sp], base_hist_[i], base_reach_[i], worst, impact,
                                      Ledger ? &wall_records_[2 * i + 1] : nullptr);
             else if (base_reach_[i]) {
+                if constexpr (Ledger) wall_records_[2 * i + 1].jump = -Model::held_energy(base_params_[sp], base_hist_[i]);
                 base_hist_[i] = History{};
                 base_reach_[i] = 0;
             }

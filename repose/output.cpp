@@ -88,6 +88,7 @@ nlohmann::json result_json(const ReposeResult& r) {
         j["energy_rolling_J"] = e.rolling;
         j["energy_cohesion_J"] = e.cohesion;
         j["energy_removed_kinetic_J"] = e.removed_kinetic;
+        j["energy_removed_stored_J"] = e.removed_stored;
     }
     return j;
 }

@@ -172,6 +172,10 @@ struct JohnsonKendallRoberts {
         return 8.0 / 15.0 * e * x7 * x2 * x / (r * r) - 2.0 / 3.0 * p.adhesion * x7 / r + 0.5 * e * p.c * p.c * x4;
     }
 
+    /// The energy a neck holds, U(a) at its last step's contact radius [J] (0 without a neck): what vanishes when
+    /// the engine ends the contact (out of reach, a particle removed) without the law seeing it.
+    static double held(const Params& p, const History& h) { return h.neck ? potential(p, h.x) : 0.0; }
+
     /// The ledger's terms: `before` and `after` the step's history, `hn` the normal law's, `f` the whole force.
     template <class Normal>
     static NormalEnergy energy(const Params& p, const History& before, const History& after, const Kinematics& k,

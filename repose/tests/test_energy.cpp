@@ -208,3 +208,33 @@ BOOST_AUTO_TEST_CASE(a_reduced_run_with_the_ledger_is_the_run_without_it_plus_it
     BOOST_TEST(r.energy->damping > 0);
     BOOST_TEST(r.energy->friction > 0);
 }
+
+BOOST_AUTO_TEST_CASE(a_jkr_collision_loses_the_loop_energy_to_cohesion) {
+    // HSD + JKR (w = 9.5 J/m^2), eps = 1 so no dashpot, no friction: two spheres meeting at 0.6 m/s snap in at s = 0
+    // and bounce apart, the neck breaking at s_f. The loop's loss is -U(a_0) + U(a_f) = (0.3 x_0 + 0.05 x_f) E* c^3 R*
+    // (cohesion/jkr.hpp), booked as cohesion; the kinetic energy lost is that loss. Tolerances: 1 % for the loss (the
+    // break is booked at the last step's neck, just past s_f); the balance to 1e-3 of the kinetic energy at
+    // dt = 5e-7 s (it falls with dt: 1.7e-3 at 2e-6 s).
+    using Jkr = Combination<HertzSpringDashpot, NoFriction, JohnsonKendallRoberts, NoRolling>;
+    InteractionSpec spec;
+    spec.restitution = 1;
+    spec.work_of_adhesion = 9.5;
+    const double speed = 0.3, dt = 5e-7;
+    Particles p;
+    p.add(Vec3(-kR - 0.05e-3, 0, 0.05), kR, kRho, 0);
+    p.add(Vec3(kR + 0.05e-3, 0, 0.05), kR, kRho, 0);
+    p.v[0] = Vec3(speed, 0, 0);
+    p.v[1] = Vec3(-speed, 0, 0);
+    Engine<Jkr> e = engine_with<Jkr>(p, dt, Vec3::Zero(), spec);
+    for (long s = 0; s < static_cast<long>(0.01 / dt); ++s) e.step();
+    BOOST_REQUIRE(e.contacts() == 0);  // apart again
+    const EnergyTerms t = e.energy_terms();
+    const JohnsonKendallRoberts::Params j =
+        JohnsonKendallRoberts::make(mix(kSoil, kSoil), sphere_sphere(kR, kMass, kR, kMass), spec);
+    const double loop = (0.3 * j.x_touch + 0.05 * j.x_branch) * j.young_eff * j.c * j.c * j.c * j.radius_eff;
+    BOOST_TEST_MESSAGE("cohesion " << t.cohesion << " J, loop " << loop << " J, KE lost " << t.kinetic_start - t.kinetic_end
+                                   << " J, residual " << t.residual << " J");
+    BOOST_TEST(std::abs(t.cohesion - loop) <= 0.01 * loop);
+    BOOST_TEST(t.damping == 0.0);
+    BOOST_TEST(std::abs(t.residual) <= 1e-3 * t.kinetic_start);
+}
