@@ -87,6 +87,9 @@ if "$soildem" compare --help >/dev/null 2>&1; then
 fi
 check "repose refuses an unknown fill method" refused "protocol.fill = 'sand' is not a fill method (allowed: pour, layers, lattice)" repose --fill sand --out "$tmp/r.h5"
 check "repose refuses a pour rate of 0 by name" refused "protocol.pour_rate = 0" repose --config <(echo '{"protocol": {"pour_rate": 0}}') --out "$tmp/r.h5"
+check "repose refuses an energy tolerance of 0 by name" refused "numerics.energy_tolerance = 0" repose --energy-tolerance 0 --out "$tmp/r.h5"
+check "repose --check takes --energy" "$soildem" repose --energy --check --json
+check "a configuration file sets the energy ledger" bash -c "echo '{\"numerics\": {\"energy_ledger\": true, \"energy_tolerance\": 0.02}}' > '$tmp/e.json' && '$soildem' repose --config '$tmp/e.json' --check --json >/dev/null"
 check "no half-written repose output" test ! -e "$tmp/r.h5"
 check "collide takes every parameter row as a flag" "$soildem" collide --normal LSD --added-force-fraction 0.5 --added-adhesive-distance 1e-4 --speed 0.01 --json
 check "collide refuses an infinite parameter by name" refused "tangential-stiffness-ratio = inf" collide --tangential-stiffness-ratio inf
