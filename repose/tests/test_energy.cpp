@@ -11,6 +11,7 @@
 #include "reduced_case.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <string>
 
 using namespace soildem;
@@ -70,7 +71,7 @@ BOOST_AUTO_TEST_CASE(an_elastic_collision_dissipates_nothing_and_balances_to_the
         const EnergyTerms t = head_on(1.0, per_contact);
         const double w_dt = M_PI / per_contact;
         const double bound = 0.5 * w_dt * w_dt * t.kinetic_start;
-        BOOST_TEST_MESSAGE("t_c/dt = " << per_contact << ": residual " << t.residual << " J, bound " << bound
+        BOOST_TEST_MESSAGE(std::setprecision(9) << "t_c/dt = " << per_contact << ": residual " << t.residual << " J, bound " << bound
                                        << " J, KE " << t.kinetic_start << " -> " << t.kinetic_end << " J");
         BOOST_TEST(t.damping == 0.0);
         BOOST_TEST(t.hysteresis == 0.0);
@@ -89,7 +90,7 @@ BOOST_AUTO_TEST_CASE(a_damped_collision_dissipates_the_restitution_loss_in_its_d
     const EnergyTerms t = head_on(eps, 200, speed);
     const double m_eff = 0.5 * kMass, v = 2 * speed;
     const double expected = 0.5 * m_eff * v * v * (1 - eps * eps);
-    BOOST_TEST_MESSAGE("dashpot " << t.damping << " J, closed form " << expected << " J, residual " << t.residual << " J");
+    BOOST_TEST_MESSAGE(std::setprecision(9) << "dashpot " << t.damping << " J, closed form " << expected << " J, residual " << t.residual << " J");
     BOOST_TEST(std::abs(t.damping - expected) <= 5e-3 * expected);
     const double w_dt = M_PI / 200;
     BOOST_TEST(std::abs(t.residual) <= 0.5 * w_dt * w_dt * t.kinetic_start);
@@ -113,7 +114,7 @@ BOOST_AUTO_TEST_CASE(a_sliding_sphere_ends_rolling_and_friction_takes_two_sevent
     for (long s = 0; s < static_cast<long>(2 * t_roll / dt); ++s) e.step();
     const EnergyTerms t = e.energy_terms();
     const double expected = 2.0 / 7.0 * 0.5 * kMass * v0 * v0;
-    BOOST_TEST_MESSAGE("speed " << e.particles().v[0].x() << " m/s (5/7 v0 = " << 5.0 / 7.0 * v0 << "), friction "
+    BOOST_TEST_MESSAGE(std::setprecision(9) << "speed " << e.particles().v[0].x() << " m/s (5/7 v0 = " << 5.0 / 7.0 * v0 << "), friction "
                                 << t.friction << " J, closed form " << expected << " J, damping " << t.damping
                                 << " J, residual " << t.residual << " J");
     BOOST_TEST(std::abs(e.particles().v[0].x() - 5.0 / 7.0 * v0) <= 1e-3 * v0);
@@ -131,7 +132,7 @@ BOOST_AUTO_TEST_CASE(in_free_fall_gravity_does_the_kinetic_energy_gained) {
     for (int s = 0; s < 20000; ++s) e.step();
     const EnergyTerms t = e.energy_terms();
     const double drop = 1.0 - e.particles().x[0].z();
-    BOOST_TEST_MESSAGE("gravity " << t.gravity_work << " J, m g drop " << kMass * kG * drop << " J, KE " << t.kinetic_end);
+    BOOST_TEST_MESSAGE(std::setprecision(9) << "gravity " << t.gravity_work << " J, m g drop " << kMass * kG * drop << " J, KE " << t.kinetic_end);
     BOOST_TEST(t.gravity_work == kMass * kG * drop, boost::test_tools::tolerance(1e-10));
     BOOST_TEST(t.gravity_work == t.kinetic_end - t.kinetic_start, boost::test_tools::tolerance(1e-10));
     BOOST_TEST(std::abs(t.balance_error) <= 1e-10);
@@ -157,7 +158,7 @@ BOOST_AUTO_TEST_CASE(a_time_step_too_large_for_the_stiffness_stops_the_run) {
         } catch (const Unstable& u) {
             message = u.what();
         }
-        BOOST_TEST_MESSAGE("t_c/dt = " << per_contact << ": largest creation " << e.energy_terms().largest_creation
+        BOOST_TEST_MESSAGE(std::setprecision(9) << "t_c/dt = " << per_contact << ": largest creation " << e.energy_terms().largest_creation
                                        << (message.empty() ? "" : ", stopped: " + message));
         return message;
     };
@@ -179,6 +180,7 @@ BOOST_AUTO_TEST_CASE(the_jkr_potential_is_the_integral_of_its_force) {
         const auto u = [&](double at) { return JohnsonKendallRoberts::potential(p, JohnsonKendallRoberts::contact_root(p, at)); };
         const double slope = (u(s + h) - u(s - h)) / (2 * h);
         const double force = JohnsonKendallRoberts::jkr_force(p, JohnsonKendallRoberts::contact_radius(p, s));
+        BOOST_TEST_MESSAGE(std::setprecision(9) << "s = " << s << " m: dU/ds " << slope << " N, F " << force << " N");
         BOOST_TEST(slope == force, boost::test_tools::tolerance(1e-6));
     }
     const double e = p.young_eff, c3 = p.c * p.c * p.c, r = p.radius_eff;
@@ -188,7 +190,8 @@ BOOST_AUTO_TEST_CASE(the_jkr_potential_is_the_integral_of_its_force) {
 
 BOOST_AUTO_TEST_CASE(a_reduced_run_with_the_ledger_is_the_run_without_it_plus_its_fields) {
     // The ledger reads the run, it does not steer it: every result field but the timings is the same, bit for bit,
-    // and the ledger's fields appear only with it. The balance closes to 1 % of the energy put in.
+    // and the ledger's fields appear only with it. The balance closes to 1 % of the energy put in; on two threads
+    // every field, the ledger's included, is the one-thread run's.
     ReposeConfig c = test::reduced_case();
     c.model = parse_combination("LSD-linear-constant");
     c.model.rolling = parse_law<Slot::Rolling>("C");
@@ -200,13 +203,18 @@ BOOST_AUTO_TEST_CASE(a_reduced_run_with_the_ledger_is_the_run_without_it_plus_it
         if (!is_timing_field(key)) BOOST_TEST(on.at(key) == value, key);
     BOOST_TEST(!off.contains("energy_balance_error"));
     BOOST_REQUIRE(on.contains("energy_balance_error"));
-    BOOST_TEST_MESSAGE("balance error " << on["energy_balance_error"] << ", gravity " << on["energy_gravity_work_J"]
+    BOOST_TEST_MESSAGE(std::setprecision(9) << "balance error " << on["energy_balance_error"] << ", gravity " << on["energy_gravity_work_J"]
                                         << " J, damping " << on["energy_normal_damping_J"] << " J, friction "
                                         << on["energy_friction_J"] << " J");
     BOOST_TEST(std::abs(on["energy_balance_error"].get<double>()) <= 0.01);
     BOOST_TEST(r.energy->gravity_work > 0);
     BOOST_TEST(r.energy->damping > 0);
     BOOST_TEST(r.energy->friction > 0);
+    // the ledger sums in record order, so two threads give the same terms to the bit
+    c.numerics.threads = 2;
+    const nlohmann::json two = result_json(run_repose(c));
+    for (const auto& [key, value] : on.items())
+        if (!is_timing_field(key)) BOOST_TEST(two.at(key) == value, key);
 }
 
 BOOST_AUTO_TEST_CASE(a_jkr_collision_loses_the_loop_energy_to_cohesion) {
@@ -232,7 +240,7 @@ BOOST_AUTO_TEST_CASE(a_jkr_collision_loses_the_loop_energy_to_cohesion) {
     const JohnsonKendallRoberts::Params j =
         JohnsonKendallRoberts::make(mix(kSoil, kSoil), sphere_sphere(kR, kMass, kR, kMass), spec);
     const double loop = (0.3 * j.x_touch + 0.05 * j.x_branch) * j.young_eff * j.c * j.c * j.c * j.radius_eff;
-    BOOST_TEST_MESSAGE("cohesion " << t.cohesion << " J, loop " << loop << " J, KE lost " << t.kinetic_start - t.kinetic_end
+    BOOST_TEST_MESSAGE(std::setprecision(9) << "cohesion " << t.cohesion << " J, loop " << loop << " J, KE lost " << t.kinetic_start - t.kinetic_end
                                    << " J, residual " << t.residual << " J");
     BOOST_TEST(std::abs(t.cohesion - loop) <= 0.01 * loop);
     BOOST_TEST(t.damping == 0.0);
