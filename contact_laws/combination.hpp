@@ -26,11 +26,13 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 
 namespace soildem {
 
 template <class NormalLaw, class TangentialLaw, class CohesionLaw, class RollingLaw>
 struct Combination {
+    struct NoCopy {};  // what force<false> keeps of the cohesion's history before the step: nothing
     using Normal = NormalLaw;
     using Tangential = TangentialLaw;
     using Cohesion = CohesionLaw;
@@ -68,7 +70,7 @@ struct Combination {
     /// The contact's force; with Ledger, also its energy terms in `*e` (the arithmetic of the force is the same).
     template <bool Ledger = false>
     static ContactForce force(const Params& p, History& h, const Kinematics& k, ContactEnergy* e = nullptr) {
-        [[maybe_unused]] typename Cohesion::History cohesion_before{};
+        [[maybe_unused]] std::conditional_t<Ledger, typename Cohesion::History, NoCopy> cohesion_before{};  // off: nothing
         if constexpr (Ledger) cohesion_before = h.cohesion;
         // The added cohesion first (it reads only s and its own history). Off, it costs this one branch, and its
         // zeros change no sum: F_n + F_a is never -0.0, so adding +0.0 leaves every bit as it was.
@@ -149,6 +151,11 @@ struct Combination {
     }
     static void form_bond(History& h, const Kinematics& k) {
         if constexpr (has_bond) Cohesion::form(h.cohesion, k);
+    }
+    /// A bond's stored energy (the ledger; 0 without a bond).
+    static double bond_stored(const Params& p, const History& h) {
+        if constexpr (has_bond) return Cohesion::stored(p.cohesion, h.cohesion);
+        else return 0;
     }
     static BondForce bond(const Params& p, History& h, const ParallelBond::Motion& m) {
         if constexpr (has_bond) return Cohesion::force(p.cohesion, h.cohesion, m.k, m.twist_rate, m.spin_n);

@@ -8,14 +8,15 @@
 //                     the cylinder moves during the lift)
 //         E_inserted  the kinetic energy the fill brings in with each particle it inserts
 //   state KE          translational + rotational kinetic energy of the live particles, at the start and the end
-//         U           stored elastic energy at the end: normal, tangential, rolling springs and cohesion potentials
+//         U           stored elastic energy at the end: normal, tangential, rolling springs, cohesion potentials and
+//                     parallel bonds (in the cohesion term)
 //                     (contact_laws/energy.hpp; the laws' headers state each closed form or approximation)
 //   out   D_damping   normal dashpots, sum of F_dashpot s_dot dt
 //         D_hysteresis HLS's loop, sum of F (1 - K1/K2) s_dot dt on the loading branch (EEPA, HSCM-adhesion: their
 //                     normal channel as a residual, its work less nothing stored)
 //         D_friction, D_rolling  each channel's work less the change of its stored energy (a residual)
 //         D_cohesion  the cohesion channel's work less the change of its potential, plus JKR's snap-in and break
-//                     losses (parallel bonds: their work, nothing stored counted)
+//                     losses (parallel bonds: their work less their springs' energy; what one held is lost at its break)
 //         E_removed   the kinetic energy of particles removed (spilled below the floor, trimmed off the fill) and
 //                     what their contacts stored then (a JKR neck holds a negative energy: pulling it out costs)
 //   jumps  a JKR neck's stored energy appears at snap-in and vanishes at its break (in the law, or when the engine

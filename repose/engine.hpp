@@ -507,9 +507,16 @@ private:
         const Vec3 w_rel = p_.w[i] - p_.w[j];
         kin.w_roll = w_rel - w_rel.dot(kin.n) * kin.n;
         kin.dt = dt_;
-        ContactEnergy energy;
-        const ContactForce c = Model::template force<Ledger>(prm, hist_[k], kin, &energy);
-        if constexpr (Ledger) fill_record(records_[k], i, j, ri, rj, kin.n, Vec3::Zero(), c, energy);
+        const ContactForce c = [&] {  // off: the force alone, as it always was
+            if constexpr (Ledger) {
+                ContactEnergy energy;
+                const ContactForce f = Model::template force<true>(prm, hist_[k], kin, &energy);
+                fill_record(records_[k], i, j, ri, rj, kin.n, Vec3::Zero(), f, energy);
+                return f;
+            } else {
+                return Model::force(prm, hist_[k], kin);
+            }
+        }();
         if constexpr (Model::has_bond) {
             if (bonded) {
                 bond_contact<Ledger>(out, k, i, j, prm, kin, c);
@@ -552,6 +559,7 @@ private:
                 r.bond_force = -b.normal * m.k.n + b.tangential;
                 r.bond_torque_i = m.lever_1 * lever_b + b.moment;
                 r.bond_torque_j = m.lever_2 * lever_b - b.moment;
+                r.stored[1] += Model::bond_stored(prm, hist_[k]);
             }
         }
         out.active = c.active || b.bonded;
@@ -590,9 +598,16 @@ private:
         kin.v_t = v_rel - kin.s_dot * kin.n;
         kin.w_roll = p_.w[i] - p_.w[i].dot(kin.n) * kin.n;
         kin.dt = dt_;
-        ContactEnergy energy;
-        const ContactForce c = Model::template force<Ledger>(prm, h, kin, &energy);
-        if constexpr (Ledger) fill_record(*record, static_cast<int>(i), -1, ri, 0, kin.n, wall_v, c, energy);
+        const ContactForce c = [&] {  // off: the force alone, as it always was
+            if constexpr (Ledger) {
+                ContactEnergy energy;
+                const ContactForce f = Model::template force<true>(prm, h, kin, &energy);
+                fill_record(*record, static_cast<int>(i), -1, ri, 0, kin.n, wall_v, f, energy);
+                return f;
+            } else {
+                return Model::force(prm, h, kin);
+            }
+        }();
         if (!c.active) return;
         p_.f[i] += -c.normal * kin.n + c.tangential;
         p_.torque[i] += ri * kin.n.cross(c.tangential) + c.rolling_moment;

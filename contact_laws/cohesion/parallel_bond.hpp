@@ -27,6 +27,8 @@
 //      with compression_breaks (the LIGGGHTS-INL BREAKSTYLE_STRESS variant) sigma_max uses |F_n|, so a
 //      compressed bond can break too; with a friction angle phi > 0 (PFC >= 5's Mohr-Coulomb strength) the
 //      shear strength is tau_c - sigma tan(phi), sigma = -F_n/A tension positive (tau_c is then the cohesion c).
+// Energy (the ledger): an intact bond's four springs store F_n^2/(2 k_n A) + |F_s|^2/(2 k_s A) + M_t^2/(2 k_s J)
+//   + |M_b|^2/(2 k_n I); a broken one nothing (what it held is lost at the break).
 // What ends a bond: only that criterion. Once broken it is broken for ever (History::broken): it returns zero
 //   force and moment, and form() will not re-form it, whatever the pair does afterwards (re-approach, contact).
 //   The step at which the criterion is met already returns zero (BondForce::broke_now); the mode that broke
@@ -123,6 +125,12 @@ struct ParallelBond {
         Vec3 bending_moment = Vec3::Zero();  ///< M_b [N m], in the tangent plane
         Vec3 normal = Vec3::Zero();        ///< n at the previous step
     };
+    /// The energy the bond's springs store at the state `h` [J] (0 when not bonded).
+    static double stored(const Params& p, const History& h) {
+        if (!h.bonded) return 0;
+        return 0.5 * (h.normal_force * h.normal_force / p.kn_area + h.shear_force.squaredNorm() / p.ks_area +
+                      h.twist_moment * h.twist_moment / p.ks_polar + h.bending_moment.squaredNorm() / p.kn_inertia);
+    }
 
     /// The two stresses of the break criterion [Pa].
     struct Stress {
