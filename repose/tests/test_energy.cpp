@@ -246,3 +246,19 @@ BOOST_AUTO_TEST_CASE(a_jkr_collision_loses_the_loop_energy_to_cohesion) {
     BOOST_TEST(t.damping == 0.0);
     BOOST_TEST(std::abs(t.residual) <= 1e-3 * t.kinetic_start);
 }
+
+BOOST_AUTO_TEST_CASE(intact_bonds_hold_their_springs_energy_and_the_run_balances) {
+    // Reduced case, HSD-coulomb-bond with bonds of 1 MPa (they hold a standing column, test_fill.cpp): at the end the
+    // intact bonds' springs store energy (cohesion/parallel_bond.hpp), counted in the stored cohesion term; the
+    // balance closes to 1 % of the energy put in.
+    ReposeConfig c = test::reduced_case();
+    c.model = parse_combination("HSD-coulomb-bond");
+    c.particle_particle.bond_tensile_strength = c.particle_particle.bond_shear_strength = 1e6;
+    c.numerics.energy_ledger = true;
+    const ReposeResult r = run_repose(c);
+    BOOST_TEST_MESSAGE(std::setprecision(9) << "bonds " << r.bonds_formed << " formed, " << r.bonds_intact << " intact; stored "
+                                            << r.energy->stored_cohesion << " J, balance error " << r.energy->balance_error);
+    BOOST_REQUIRE(r.bonds_intact > 0);
+    BOOST_TEST(r.energy->stored_cohesion > 0);
+    BOOST_TEST(std::abs(r.energy->balance_error) <= 0.01);
+}
