@@ -1,6 +1,6 @@
 // One lock per run, so that several processes can work on one output folder (a sweep restarted while the old
 // process still runs, two job-array tasks given the same shard): a run is made by whoever holds its lock, and
-// nobody else. An advisory flock(2) on OUT/runs/.locks/STEM.lock: the kernel drops it when its holder exits or
+// nobody else. An advisory flock(2) on OUT/.locks/STEM.lock: the kernel drops it when its holder exits or
 // is killed, so a SIGKILL never leaves a run locked. The lock files stay (empty; deleting a lock file that others
 // may be waiting on would let two holders in).
 #pragma once

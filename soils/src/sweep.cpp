@@ -162,7 +162,7 @@ SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& pl
     };
     // Run k under its lock (run_lock.hpp); false when another process holds it and `wait` is not set. With
     // resume, a run another process finished after our first look is taken, not made again.
-    const fs::path locks = runs / ".locks";
+    const fs::path locks = fs::path(out_dir) / ".locks";  // beside runs/, which shards merge by copying
     fs::create_directories(locks);
     auto attempt = [&](std::size_t k, bool wait) {
         const RunLock lock((locks / (plan[k].stem + ".lock")).string(), wait);
