@@ -275,11 +275,12 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
         std::vector<double> lo, hi;
         for (const auto& row : rows) lo.push_back(row.angle_min_deg), hi.push_back(row.angle_max_deg);
         const std::vector<double> sigma = diagnose_noise_sd(current.sd, o.seeds, lo, hi);
-        for (auto& s : R.scores)
-            if (s.refusal.empty() && !tried.empty()) {
-                const auto best_bic = std::min_element(tried.begin(), tried.end(), [](auto& a, auto& b) { return a.bic < b.bic; });
-                s.separation_from_best = expected_separation(best_bic->prediction_deg, interpolate(s, s.strength), sigma);
-            }
+        if (!tried.empty()) {  // `tried` holds the tried scores in order: each one's separation from the lowest BIC
+            const auto best = std::min_element(tried.begin(), tried.end(), [](auto& a, auto& b) { return a.bic < b.bic; });
+            std::size_t t = 0;
+            for (auto& s : R.scores)
+                if (s.refusal.empty()) s.separation_from_best = expected_separation(best->prediction_deg, tried[t++].prediction_deg, sigma);
+        }
         const NamingDecision decision = decide(tried, o.bic_threshold, R.gap_before_deg, sigma);
         R.indistinguishable = decision.indistinguishable;
         if (decision.named == "none" || decision.named == "ambiguous") {
