@@ -21,8 +21,9 @@ void add_calibrate_command(CLI::App& app) {
     struct Options {
         std::string config, out = "calibration", measured = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table4_measured.csv";
         std::string combos = "all+table1", journal;
-        int jobs = 2;
+        int jobs = 2, seeds = 3;
         unsigned long seed = 1;
+        bool json = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("calibrate", "Calibration map: the cohesion value each combination needs for each measured cell");
@@ -35,22 +36,27 @@ void add_calibrate_command(CLI::App& app) {
                     "runs already in it are not made again, so a killed calibration resumes; delete it after a change "
                     "that moves trajectories");
     cmd->add_option("--jobs", o->jobs, "runs at a time")->capture_default_str();
-    cmd->add_option("--seed", o->seed, "seed of every run")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "the first seed of every grid point (the confirmation runs take the seeds after the "
+                    "grid's)")->capture_default_str();
+    cmd->add_option("--seeds", o->seeds, "seeds per grid point: their mean is the curve, their sd its uncertainty")->capture_default_str();
+    cmd->add_flag("--json", o->json, "print the map as JSON too (curves with the seeds' mean and sd, the value for each cell)");
     cmd->callback([o] {
         ReposeConfig base;
         if (!o->config.empty()) base = load_config(o->config);
         require(o->jobs >= 1 && o->jobs <= 64, "jobs", o->jobs, "[1, 64]");
+        require(o->seeds >= 1 && o->seeds <= 50, "seeds", o->seeds, "[1, 50]");
         const std::vector<ModelChoice> all = parse_combination_list(o->combos);
         const auto t0 = std::chrono::steady_clock::now();
         const std::string journal = o->journal.empty() ? o->out + "/calibration_runs.jsonl" : o->journal;
         if (const auto dir = std::filesystem::path(journal).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
         std::size_t made = 0, reused = 0, confirm_made = 0, confirm_reused = 0;
         const auto cells = read_measured(o->measured);
-        const auto curves = calibration_curves(base, all, o->seed, o->jobs, journal, &made, &reused);
+        const auto curves = calibration_curves(base, all, o->seed, o->seeds, o->jobs, journal, &made, &reused);
         const auto confirmed = confirm_calibration(base, curves, cells, 3, o->jobs, journal, &confirm_made, &confirm_reused);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        write_calibration(o->out, curves, read_measured(o->measured), o->config.empty() ? "(defaults)" : o->config, wall,
-                          made + confirm_made, reused + confirm_reused, {}, confirmed);
+        write_calibration(o->out, curves, cells, o->config.empty() ? "(defaults)" : o->config, wall, made + confirm_made,
+                          reused + confirm_reused, {}, confirmed);
+        if (o->json) print_json(calibration_json(curves, cells));
     });
 }
 

@@ -380,7 +380,7 @@ void add_report_command(CLI::App& app) {
             const std::string journal = r->out + "/" + scenario + "/calibration_runs.jsonl";
             const auto cells = read_measured(kData + "table4_measured.csv");
             const ReposeConfig scenario_b = load_config(config);
-            const auto curves = calibration_curves(scenario_b, all, 1, r->jobs, journal, &made, &reused);
+            const auto curves = calibration_curves(scenario_b, all, 1, 3, r->jobs, journal, &made, &reused);
             const auto confirmed = confirm_calibration(scenario_b, curves, cells, 3, r->jobs, journal, &confirm_made, &confirm_reused);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_calibration(r->out + "/" + scenario, curves, cells, "soils/scenarios/" + scenario + ".json", wall,

@@ -50,54 +50,95 @@ ReposeConfig grid_point(const ReposeConfig& base, CalibrationCurve& c, double va
 }
 }  // namespace
 
+namespace {
+/// One grid point from its seeds' runs: the mean and sd of the heaps and the point's state (calibrate.hpp).
+struct GridPoint {
+    double angle = 0, sd = NAN;
+    std::string state;
+    int heaps = 0;
+};
+GridPoint combine(const std::vector<double>& angles, const std::vector<std::string>& states) {
+    GridPoint p;
+    const SeedStatistics h = heap_statistics(angles, states);
+    p.heaps = static_cast<int>(h.n);
+    const bool all = h.n == angles.size();
+    p.angle = all ? h.mean : seed_statistics(angles).mean;
+    if (all && h.n > 1) p.sd = h.stddev;
+    p.state = all ? "heap" : std::find(states.begin(), states.end(), "unstable") != states.end() ? "unstable"
+              : h.n > 0                                                                        ? "mixed"
+                                                                                               : states.front();
+    return p;
+}
+
+/// Runs every (curve, value) on the curves' seeds and gives each its point, in the order given.
+std::vector<GridPoint> run_points(const ReposeConfig& base, std::vector<CalibrationCurve>& curves,
+                                  const std::vector<std::pair<std::size_t, double>>& points, RunCache& cache, int jobs,
+                                  const char* label) {
+    std::vector<ReposeConfig> runs;  // point by point, seed by seed
+    for (const auto& [n, value] : points)
+        for (int s = 0; s < curves[n].seeds; ++s) runs.push_back(grid_point(base, curves[n], value, curves[n].first_seed + s));
+    std::vector<std::string> states;
+    const std::vector<double> angles = simulate(runs, cache, jobs, progress_lines(label), false, &states);
+    std::vector<GridPoint> out;
+    std::size_t next = 0;
+    for (const auto& [n, value] : points) {
+        const auto seeds = static_cast<std::size_t>(curves[n].seeds);
+        out.push_back(combine({angles.begin() + next, angles.begin() + next + seeds},
+                              {states.begin() + next, states.begin() + next + seeds}));
+        next += seeds;
+    }
+    return out;
+}
+
+void insert_point(CalibrationCurve& c, std::size_t at, double value, const GridPoint& p) {
+    c.values.insert(c.values.begin() + at, value);
+    c.angles.insert(c.angles.begin() + at, p.angle);
+    c.states.insert(c.states.begin() + at, p.state);
+    c.sds.insert(c.sds.begin() + at, p.sd);
+    c.heaps.insert(c.heaps.begin() + at, p.heaps);
+}
+}  // namespace
+
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
-                                                 unsigned long seed, int jobs, const std::string& journal, std::size_t* made,
-                                                 std::size_t* reused) {
+                                                 unsigned long first_seed, int seeds, int jobs, const std::string& journal,
+                                                 std::size_t* made, std::size_t* reused) {
     std::vector<CalibrationCurve> curves;
-    std::vector<ReposeConfig> runs;  // curve by curve, grid point by grid point
+    std::vector<std::pair<std::size_t, double>> points;  // (curve, value), curve by curve
     for (const ModelChoice& m : models) {
         const auto [name, grid] = calibration_grid(m.cohesion);
         CalibrationCurve c;
         c.id = combination_id(m);
         c.combination = to_string(m);
         c.parameter = name;
-        c.values = grid;
         c.model = m;
         c.table1 = paper_id(m).empty() && !c.id.empty();
-        for (const double value : grid) runs.push_back(grid_point(base, c, value, seed));
+        c.first_seed = first_seed;
+        c.seeds = seeds;
+        for (const double value : grid) points.emplace_back(curves.size(), value);
         curves.push_back(c);
     }
     RunCache cache(journal);
-    std::vector<std::string> states;
-    const std::vector<double> angles = simulate(runs, cache, jobs, progress_lines("calibrate:"), false, &states);
-    std::size_t next = 0;
-    for (CalibrationCurve& c : curves) {
-        c.angles.assign(angles.begin() + next, angles.begin() + next + c.values.size());
-        c.states.assign(states.begin() + next, states.begin() + next + c.values.size());
-        next += c.values.size();
+    const std::vector<GridPoint> grid = run_points(base, curves, points, cache, jobs, "calibrate:");
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        CalibrationCurve& c = curves[points[k].first];
+        insert_point(c, c.values.size(), points[k].second, grid[k]);
     }
-    // where a heap is followed by a column, one more point in between
+    // where a heap is followed by a column (or a point where some seeds made one), one more point in between
     std::vector<std::pair<std::size_t, double>> extra;  // (curve, value)
-    std::vector<ReposeConfig> more;
     for (std::size_t n = 0; n < curves.size(); ++n) {
-        CalibrationCurve& c = curves[n];
+        const CalibrationCurve& c = curves[n];
         for (std::size_t k = 1; k < c.values.size(); ++k) {
             if (!c.is_heap(k - 1) || c.is_heap(k) || c.states[k] == "unstable") continue;
             const double lo = c.values[k - 1], hi = c.values[k];
-            const double mid = lo > 0 && hi > 4 * lo ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
-            extra.emplace_back(n, mid);
-            more.push_back(grid_point(base, c, mid, seed));
+            extra.emplace_back(n, lo > 0 && hi > 4 * lo ? std::sqrt(lo * hi) : 0.5 * (lo + hi));
             break;  // the first jump only
         }
     }
-    std::vector<std::string> more_states;
-    const std::vector<double> more_angles = simulate(more, cache, jobs, progress_lines("calibrate (refining the jumps):"), false, &more_states);
+    const std::vector<GridPoint> more = run_points(base, curves, extra, cache, jobs, "calibrate (refining the jumps):");
     for (std::size_t e = 0; e < extra.size(); ++e) {
         CalibrationCurve& c = curves[extra[e].first];
         const auto at = std::upper_bound(c.values.begin(), c.values.end(), extra[e].second) - c.values.begin();
-        c.values.insert(c.values.begin() + at, extra[e].second);
-        c.angles.insert(c.angles.begin() + at, more_angles[e]);
-        c.states.insert(c.states.begin() + at, more_states[e]);
+        insert_point(c, static_cast<std::size_t>(at), extra[e].second, more[e]);
         ++c.refined;
     }
     if (made) *made = cache.made();
@@ -121,7 +162,7 @@ std::vector<Confirmation> confirm_calibration(const ReposeConfig& base, const st
         f.cell = reached[reached.size() / 2];
         f.target_deg = cells[f.cell].angle_mean_deg;
         f.value = calibrate(c, f.target_deg).value;
-        for (int s = 0; s < seeds; ++s) runs.push_back(grid_point(base, c, f.value, static_cast<unsigned long>(2 + s)));
+        for (int s = 0; s < seeds; ++s) runs.push_back(grid_point(base, c, f.value, c.first_seed + c.seeds + s));
         out.push_back(f);
     }
     RunCache cache(journal);
@@ -159,6 +200,7 @@ CalibrationEntry calibrate(const CalibrationCurve& all, double target) {
         if (all.is_heap(k)) {
             c.values.push_back(all.values[k]);
             c.angles.push_back(all.angles[k]);
+            c.sds.push_back(k < all.sds.size() ? all.sds[k] : NAN);
         }
     if (c.values.size() < 2) return e;
     Interpolant f{&c.values, c.angles, target};
@@ -170,6 +212,13 @@ CalibrationEntry calibrate(const CalibrationCurve& all, double target) {
     double lo = c.values[k - 1], hi = c.values[std::min(k, f.y.size() - 1)];
     const std::size_t kh = std::min(k, f.y.size() - 1);
     e.slope = c.values[kh] > c.values[k - 1] ? (f.y[kh] - f.y[k - 1]) / (c.values[kh] - c.values[k - 1]) : 0;
+    {  // the curve's standard error between its two bracketing points: their pooled sd over sqrt(seeds)
+        double ss = 0;
+        int n = 0;
+        for (const double sd : {c.sds[k - 1], c.sds[kh]})
+            if (std::isfinite(sd)) ss += sd * sd, ++n;
+        if (n) e.se_deg = std::sqrt(ss / n / all.seeds);
+    }
     if (f.y[k - 1] == target) {
         e.reachable = true;
         e.value = lo;
@@ -210,6 +259,36 @@ std::string with_precision(double v, double spread) {
     return b;
 }
 
+/// figures/calibration.png: one small panel per curve, the heaps' seeds' mean ± sd, the other points as open marks,
+/// the 42.7° cap of the 60 mm fill dashed.
+void write_calibration_figure(const std::string& dir, const std::vector<CalibrationCurve>& curves) {
+    if (curves.empty()) return;
+    std::filesystem::create_directories(dir + "/figures");
+    const std::string data = dir + "/figures/calibration.dat.tmp";
+    std::ostringstream dat, gp;
+    for (const auto& c : curves) {
+        for (std::size_t k = 0; k < c.values.size(); ++k)  // value, heap angle, sd, other angle
+            dat << c.values[k] << " " << (c.is_heap(k) ? c.angles[k] : NAN) << " "
+                << (k < c.sds.size() && std::isfinite(c.sds[k]) ? c.sds[k] : 0) << " " << (c.is_heap(k) ? NAN : c.angles[k]) << "\n";
+        dat << "\n\n";
+    }
+    write_file_atomically(data, dat.str());
+    const int cols = 6, rows = static_cast<int>((curves.size() + cols - 1) / cols);
+    gp << "set terminal pngcairo size 1500," << 230 * rows << " font 'sans,8' noenhanced\nset output '" << dir
+       << "/figures/calibration.png.tmp'\nset multiplot layout " << rows << "," << cols
+       << " title 'calibration curves: height-method angle [deg] against the cohesion parameter (filled: heaps, mean ± seeds sd; "
+          "open: columns or unstable; dashed: the 42.7 deg cap)'\nset yrange [0:46]\nset grid\nset key off\nset offsets graph 0.05, graph 0.05, 0, 0\nset samples 2\n";
+    for (std::size_t n = 0; n < curves.size(); ++n) {
+        const auto [lo, hi] = std::minmax_element(curves[n].values.begin(), curves[n].values.end());
+        gp << (*lo > 0 && *hi > 20 * *lo ? "set logscale x\n" : "unset logscale x\n");  // the JKR grids span two decades
+        gp << "set title '" << curves[n].id << " " << curves[n].combination << "'\nset xlabel '" << curves[n].parameter << "'\nplot '"
+           << data << "' index " << n << " using 1:2:3 with yerrorlines pt 7 lc 1, '' index " << n
+           << " using 1:4 with points pt 6 lc 7, 42.7 with lines dt 2 lc 0\n";
+    }
+    gp << "unset multiplot\n";
+    draw_with_gnuplot(dir + "/figures/calibration.png", gp.str(), {data});
+}
+
 }  // namespace
 
 void write_calibration(const std::string& dir, const std::vector<CalibrationCurve>& curves,
@@ -221,11 +300,16 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
     char buf[64];
     int non_monotone = 0, most = 0, fewest = static_cast<int>(cells.size()), many = 0;
     double w_lo = INFINITY, w_hi = -INFINITY;
-    md << "# Calibration map\n\nScenario `" << scenario << "`, seed 1, " << curves.size()
+    const int seeds = curves.empty() ? 1 : curves.front().seeds;
+    const unsigned long first = curves.empty() ? 1 : curves.front().first_seed;
+    const std::string seeds_text = seeds == 1 ? "seed " + std::to_string(first)
+                                              : "seeds " + std::to_string(first) + "–" + std::to_string(first + seeds - 1);
+    md << "# Calibration map\n\nScenario `" << scenario << "`, " << seeds_text << " at every grid point, " << curves.size()
        << " combinations; wall time " << static_cast<long>(wall) << " s. For each combination the cohesion parameter "
        << "was run on a grid; the table gives the value whose angle (monotone envelope, interpolated, GSL Brent) equals "
-       << "the cell's measured mean, or – when no value in the grid's physical range reaches it. A grid point marked (column) "
-       << "sagged or stood as a column instead of forming a heap: it is left out of the curve.";
+       << "the cell's measured mean, or – when no value in the grid's physical range reaches it. " << (seeds > 1 ? "A point's angle is its seeds' mean (± their sd). " : "")
+       << "A grid point marked (column) sagged or stood as a column instead of forming a heap, one marked (k of n heaps) did "
+       << "so on the other seeds: it is left out of the curve.";
     bool any_table1 = false;
     for (const auto& c : curves) any_table1 |= c.table1;
     if (any_table1)
@@ -242,6 +326,7 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
         md << " " << ids << ": " << rule << " at every grid point (the scenario's ratio; varied alone, the strength would "
            << "not matter once the bonds broke at the scenario's other strength).";
     md << "\n\n## The curves (height-method angle, deg)\n\n| id | parameter | values → angles |\n|---|---|---|\n";
+    int beyond_scatter = 0;  // drops larger than twice their standard error
     // the nine after the 17, under a row of their own
     auto label_row = [&](std::size_t k, int columns) {
         if (curves[k].table1 && (k == 0 || !curves[k - 1].table1)) {
@@ -254,16 +339,25 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
         const auto& c = curves[n];
         label_row(n, 3);
         md << "| " << c.id << " | " << c.parameter << " | ";
-        double highest = -INFINITY;  // of the heaps so far: a heap below it breaks monotony
+        std::size_t highest = c.values.size();  // the highest heap so far: a heap below it breaks monotony
+        const auto sd = [&](std::size_t k) { return k < c.sds.size() ? c.sds[k] : NAN; };
         for (std::size_t k = 0; k < c.values.size(); ++k) {
             static const std::string unknown;  // a curve made by hand may have no states (then every point is a heap)
             const std::string& st = k < c.states.size() ? c.states[k] : unknown;
-            const char* mark = c.is_heap(k) ? "" : st == "unstable" ? " (unstable)" : st.empty() ? " (state unknown)" : " (column)";
-            const bool drop = c.is_heap(k) && c.angles[k] < highest;
-            if (c.is_heap(k)) highest = std::max(highest, c.angles[k]);
+            std::string mark = c.is_heap(k) ? "" : st == "unstable" ? " (unstable)" : st.empty() ? " (state unknown)" : " (column)";
+            if (st == "mixed") mark = " (" + std::to_string(c.heaps[k]) + " of " + std::to_string(c.seeds) + " heaps)";
+            const bool drop = c.is_heap(k) && highest < c.values.size() && c.angles[k] < c.angles[highest];
+            if (drop && std::isfinite(sd(k)) && std::isfinite(sd(highest)))
+                beyond_scatter += c.angles[highest] - c.angles[k] > 2 * std::sqrt((sd(k) * sd(k) + sd(highest) * sd(highest)) / c.seeds);
+            if (c.is_heap(k) && (highest == c.values.size() || c.angles[k] > c.angles[highest])) highest = k;
             non_monotone += drop;
-            std::snprintf(buf, sizeof buf, "%g → %.1f%s%s", c.values[k], c.angles[k], mark, drop ? " ↓" : "");
+            std::snprintf(buf, sizeof buf, "%g → %.1f", c.values[k], c.angles[k]);
             md << (k ? "; " : "") << buf;
+            if (c.is_heap(k) && std::isfinite(sd(k))) {
+                std::snprintf(buf, sizeof buf, " ± %.1f", sd(k));
+                md << buf;
+            }
+            md << mark << (drop ? " ↓" : "");
         }
         md << " |\n";
     }
@@ -278,21 +372,29 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
     if (refined)
         md << "\n" << refined << " curves got one more point, between their last heap and first column (the midpoint, geometric "
               "across more than a factor 4), to locate the jump to half its grid interval.\n";
-    md << "\n↓: a heap below an earlier heap of its curve (" << non_monotone << " points): the curve is not monotone there; "
-       << "one seed per point, so a drop within about twice the seeds' sd" << spread_text << " is their scatter, "
-       << "and the monotone envelope the calibration uses is an assumption, not a measurement.\n";
+    if (seeds > 1)
+        md << "\n↓: a heap below an earlier heap of its curve (" << non_monotone << " points; " << beyond_scatter << " of them by more "
+           << "than twice the difference's standard error, √((s₁² + s₂²)/" << seeds << ")): the curve is not monotone there; the "
+           << "monotone envelope the calibration uses reads the others as the seeds' scatter.\n";
+    else
+        md << "\n↓: a heap below an earlier heap of its curve (" << non_monotone << " points): the curve is not monotone there; "
+           << "one seed per point, so a drop within about twice the seeds' sd" << spread_text << " is their scatter, "
+           << "and the monotone envelope the calibration uses is an assumption, not a measurement.\n";
     md << "\n## Value matching each measured cell\n\n"
-       << (spread.empty() ? "Values to two significant figures (no seeds' spread given).\n\n"
-                          : "v ± δ: δ = s / slope, s the combination's seeds' sd at the scenario's values (its sweep) and the slope "
-                            "the curve's where it meets the cell's mean: the spread one seed per grid point leaves in the value. "
-                            "Each value is printed to δ's first digit; a combination without a spread (its seeds made columns) to two "
-                            "significant figures, and (flat) marks a value on a flat stretch of the envelope.\n\n")
+       << (seeds > 1 ? "v ± δ: δ = se / slope, se = s / √" + std::to_string(seeds) + " the curve's standard error (s the pooled "
+                         "seeds' sd of the two grid points around the value) and the slope the curve's where it meets the cell's mean. "
+                         "Each value is printed to δ's first digit, and (flat) marks a value on a flat stretch of the envelope.\n\n"
+           : spread.empty() ? std::string("Values to two significant figures (no seeds' spread given).\n\n")
+                            : std::string("v ± δ: δ = s / slope, s the combination's seeds' sd at the scenario's values (its sweep) "
+                            "and the slope the curve's where it meets the cell's mean: the spread one seed per grid point leaves in "
+                            "the value. Each value is printed to δ's first digit; a combination without a spread (its seeds made "
+                            "columns) to two significant figures, and (flat) marks a value on a flat stretch of the envelope.\n\n"))
        << "| id |";
     for (const auto& cell : cells) md << " " << cell.soil << " " << cell.moisture_band << " |";
     md << " cells reached |\n|---|";
     for (std::size_t k = 0; k <= cells.size(); ++k) md << "---|";
     md << "\n";
-    csv << "id,combination,parameter,soil,moisture_band,reachable,value\n";
+    csv << "id,combination,parameter,soil,moisture_band,reachable,value,value_se\n";
     for (std::size_t n = 0; n < curves.size(); ++n) {
         const auto& c = curves[n];
         label_row(n, static_cast<int>(cells.size()) + 2);
@@ -301,7 +403,8 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
         for (const auto& cell : cells) {
             const CalibrationEntry e = calibrate(c, cell.angle_mean_deg);
             const auto s = spread.find(c.id);
-            const double delta = s != spread.end() && e.slope > 0 ? s->second / e.slope : s != spread.end() ? INFINITY : NAN;
+            const double se = std::isfinite(e.se_deg) ? e.se_deg : s != spread.end() ? s->second : NAN;  // the curve's own first
+            const double delta = std::isfinite(se) && e.slope > 0 ? se / e.slope : std::isfinite(se) ? INFINITY : NAN;
             md << " " << (!e.reachable ? std::string("–") : std::isinf(delta) ? with_precision(e.value, NAN) + " (flat)"
                                                                              : with_precision(e.value, delta)) << " |";
             reached += e.reachable;
@@ -310,7 +413,7 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
                 w_hi = std::max(w_hi, e.value);
             }
             csv << c.id << "," << c.combination << "," << c.parameter << "," << cell.soil << "," << cell.moisture_band << ","
-                << e.reachable << "," << (e.reachable ? e.value : NAN) << "\n";
+                << e.reachable << "," << (e.reachable ? e.value : NAN) << "," << (e.reachable ? delta : NAN) << "\n";
         }
         md << " " << reached << " / " << cells.size() << " |\n";
         most = std::max(most, reached);
@@ -320,8 +423,8 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
     int confirmed_in = 0, confirmed_near = 0, confirmed_n = 0;
     if (!confirmed.empty()) {
         md << "\n## The calibrated values, run again\n\nFor each combination that reaches a cell: its value for the middle one "
-              "of the cells it reaches, run on " << confirmed.front().angles.size() << " fresh seeds (from 2; the map's points are "
-              "seed 1). Near: the seeds' mean within 2 standard errors (sd/√n) of the cell's mean.\n\n"
+              "of the cells it reaches, run on " << confirmed.front().angles.size() << " fresh seeds (from " << first + seeds
+           << "; the map's points are " << seeds_text << "). Near: the seeds' mean within 2 standard errors (sd/√n) of the cell's mean.\n\n"
               "| id | cell | value | cell's mean (range) [°] | fresh seeds, mean ± sd [°] | heaps | mean inside the range | near |\n"
               "|---|---|---|---|---|---|---|---|\n";
         for (const Confirmation& f : confirmed) {
@@ -360,8 +463,41 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
            << " J/m², " << with_precision(kTable3SurfaceEnergy / w_hi, NAN) << "–" << with_precision(kTable3SurfaceEnergy / w_lo, NAN)
            << " times below Table 3's " << kTable3SurfaceEnergy << " J/m²"
            << (jkr_columns ? ", at which every JKR curve's fill stood or sagged as a column.\n" : ".\n");
+    md << "\n![the curves](figures/calibration.png)\n\nThe curves, point by point: calibration_points.csv.\n";
+    write_calibration_figure(dir, curves);
     write_file_atomically(dir + "/calibration.md", md.str());
     write_file_atomically(dir + "/calibration.csv", csv.str());
+    std::ostringstream points;
+    points << "id,combination,parameter,value,seeds,heaps,state,angle_mean_deg,angle_sd_deg\n";
+    for (const auto& c : curves)
+        for (std::size_t k = 0; k < c.values.size(); ++k)
+            points << c.id << "," << c.combination << "," << c.parameter << "," << c.values[k] << "," << c.seeds << ","
+                   << (k < c.heaps.size() ? c.heaps[k] : c.seeds) << "," << (k < c.states.size() ? c.states[k] : "heap") << ","
+                   << c.angles[k] << "," << (k < c.sds.size() ? c.sds[k] : NAN) << "\n";
+    write_file_atomically(dir + "/calibration_points.csv", points.str());
+}
+
+nlohmann::json calibration_json(const std::vector<CalibrationCurve>& curves, const std::vector<MeasuredCell>& cells) {
+    nlohmann::json out = nlohmann::json::array();
+    const auto finite = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    for (const auto& c : curves) {
+        nlohmann::json j{{"id", c.id}, {"combination", c.combination}, {"parameter", c.parameter}, {"seeds", c.seeds},
+                         {"first_seed", c.first_seed}, {"values", c.values}, {"states", c.states}, {"heaps", c.heaps}};
+        j["angle_mean_deg"] = nlohmann::json::array();
+        j["angle_sd_deg"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < c.values.size(); ++k) {
+            j["angle_mean_deg"].push_back(finite(c.angles[k]));
+            j["angle_sd_deg"].push_back(finite(k < c.sds.size() ? c.sds[k] : NAN));
+        }
+        for (const auto& cell : cells) {
+            const CalibrationEntry e = calibrate(c, cell.angle_mean_deg);
+            j["cells"].push_back({{"soil", cell.soil}, {"moisture_band", cell.moisture_band}, {"target_deg", cell.angle_mean_deg},
+                                  {"reachable", e.reachable}, {"value", e.reachable ? finite(e.value) : nlohmann::json(nullptr)},
+                                  {"slope_deg_per_unit", finite(e.slope)}, {"curve_se_deg", finite(e.se_deg)}});
+        }
+        out.push_back(j);
+    }
+    return out;
 }
 
 }  // namespace soildem

@@ -1,6 +1,6 @@
 // Beyond the paper: a calibration map. For each combination, the angle as a function of its cohesion
-// parameter (force fraction, stiffness fraction or work of adhesion) on a grid of physical values, made
-// monotone (cumulative maximum: more cohesion cannot lower the angle beyond noise), and for each measured cell
+// parameter (force fraction, stiffness fraction or work of adhesion) on a grid of physical values, each point
+// run on several seeds (their mean is the curve, their sd its uncertainty), made monotone (cumulative maximum: more cohesion cannot lower the angle beyond noise), and for each measured cell
 // the parameter value that reaches the cell's mean, found by a bracketed root search (GSL Brent) on the
 // interpolated curve, or "unreachable" with the range the combination can reach. Grid points whose fill
 // sagged or stood as a column (heap_state) are shown but left out of the curve: a column is not an angle of
@@ -10,6 +10,9 @@
 #include "measured.hpp"
 #include "repose/config.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,11 +21,19 @@ namespace soildem {
 
 struct CalibrationCurve {
     std::string id, combination, parameter;  ///< parameter: the config field that is varied
-    std::vector<double> values, angles;      ///< grid and the height-method angle there [deg]
-    std::vector<std::string> states;         ///< heap_state at each grid point; none given: all heaps (a curve
-                                             ///< made by hand). "" (a journal line older than heap_state) is not
-                                             ///< known to be a heap and is left out, as the report does
+    std::vector<double> values, angles;      ///< grid and the seeds' mean height-method angle there [deg] (of
+                                             ///< the heaps; of every seed where not all made one)
+    std::vector<std::string> states;         ///< at each grid point: "heap" when every seed made one, "unstable"
+                                             ///< when one was, "mixed" when some seeds made heaps and others
+                                             ///< columns, else the seeds' heap_state. None given: all heaps (a
+                                             ///< curve made by hand). "" (a journal line older than heap_state) is
+                                             ///< not known to be a heap and is left out, as the report does
     bool is_heap(std::size_t k) const { return k >= states.size() || states[k] == "heap"; }
+    std::vector<double> sds{};               ///< the seeds' sd at each grid point [deg]; NaN below two heaps;
+                                             ///< empty: not known (one seed, or made by hand)
+    std::vector<int> heaps{};                ///< how many of the point's seeds made a heap (empty: all)
+    unsigned long first_seed = 1;            ///< the points' seeds are first_seed, ..., first_seed + seeds - 1
+    int seeds = 1;
     bool table1 = false;       ///< one of the nine combinations of Table 1 not in Table 2
     std::string follower{};    ///< a field varied with the parameter (strength_follower), "" if none
     double follower_ratio = 0; ///< follower = this x the parameter (the scenario's ratio)
@@ -39,18 +50,21 @@ struct CalibrationEntry {
     bool reachable = false;
     double value = 0;  ///< the parameter value matching the cell's mean (when reachable)
     double slope = 0;  ///< the monotone curve's slope there [deg per unit of the parameter] (0: flat)
+    double se_deg = NAN;  ///< the standard error of the curve there: the bracketing points' pooled seeds' sd / sqrt(seeds)
+                          ///< [deg], NaN when the curve has no sds (one seed per point)
 };
 
 /// The cohesion parameter of a combination and its grid (physical range).
 std::pair<std::string, std::vector<double>> calibration_grid(CohesionId);
 
-/// Runs the grid for every combination (one seed, `jobs` at a time), then, where a curve jumps from a heap to a
-/// column between two grid points, once more at their midpoint (geometric when the two differ by more than 4x),
-/// so the jump is located to half its interval.
+/// Runs the grid for every combination on `seeds` seeds from `first_seed` (`jobs` runs at a time), then, where a
+/// curve jumps from a heap to a column (or to a point where some seeds made columns) between two grid points,
+/// once more at their midpoint (geometric when the two differ by more than 4x), so the jump is located to half
+/// its interval.
 /// Through a RunCache (soils/src/run_cache.hpp): with a `journal` file, runs already in it are not made again;
 /// `made`, if given, receives how many runs this call made.
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
-                                                 unsigned long seed, int jobs, const std::string& journal = "",
+                                                 unsigned long first_seed, int seeds, int jobs, const std::string& journal = "",
                                                  std::size_t* made = nullptr, std::size_t* reused = nullptr);
 
 /// The value whose (monotone, interpolated) angle equals target_deg.
@@ -65,25 +79,31 @@ struct Confirmation {
     std::vector<std::string> states;
 };
 /// For each curve that reaches a cell: its calibrated value for the middle one of the cells it reaches, run at
-/// `seeds` fresh seeds (2, 3, ...; the map's points are seed 1), through the journal.
+/// `seeds` fresh seeds (the ones after the curve's own), through the journal.
 std::vector<Confirmation> confirm_calibration(const ReposeConfig& base, const std::vector<CalibrationCurve>&,
                                               const std::vector<MeasuredCell>&, int seeds, int jobs, const std::string& journal,
                                               std::size_t* made = nullptr, std::size_t* reused = nullptr);
 
 /// The seeds' sd of each combination's angle at the scenario's values [deg], by id: the scatter a calibrated
-/// value inherits (each grid point is one seed). Empty: values are given to two significant figures.
+/// value inherits when its curve has one seed per point (no sds). Empty: such values are given to two
+/// significant figures.
 using SeedSpread = std::map<std::string, double>;
 
 /// Table 3's "surface energy" [J/m^2], read as JKR's work of adhesion: the value the headline compares with.
 constexpr double kTable3SurfaceEnergy = 9.5;
 
-/// calibration.md and calibration.csv into `dir`. A calibrated value is given as v ± s / slope (s the seeds'
-/// sd, the slope the curve's there), to the digits that spread supports; a heap below an earlier heap of its
-/// curve is marked ↓ (not monotone); the headline messages are computed from the map; the confirmation runs, if
+/// calibration.md, calibration.csv, calibration_points.csv and figures/calibration.png into `dir`. A calibrated value is given as v ± se / slope (se the curve's
+/// standard error there, CalibrationEntry::se_deg, or with one seed per point the SeedSpread's sd; the slope the
+/// curve's there), to the digits that spread supports; a heap below an earlier heap of its curve is marked ↓ (not
+/// monotone) and counted as beyond the seeds' scatter when the drop exceeds twice its standard error; the headline messages are computed from the map; the confirmation runs, if
 /// given, in a section of their own. The wall time printed is that of the calls that made the runs
 /// (record_made_by, DIR/calibration.json).
 void write_calibration(const std::string& dir, const std::vector<CalibrationCurve>&, const std::vector<MeasuredCell>&,
                        const std::string& scenario, double wall_time_s, std::size_t runs_made = 1, std::size_t runs_reused = 0,
                        const SeedSpread& spread = {}, const std::vector<Confirmation>& confirmed = {});
+
+/// The map as JSON (`soildem calibrate --json`): per curve its points (values, seeds' mean and sd, states, heaps)
+/// and per measured cell the calibrated value, the slope there and the curve's standard error.
+nlohmann::json calibration_json(const std::vector<CalibrationCurve>&, const std::vector<MeasuredCell>&);
 
 }  // namespace soildem

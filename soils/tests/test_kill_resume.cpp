@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(sweep_killed_anywhere_resumes_to_the_same_runs) {
 
 BOOST_AUTO_TEST_CASE(calibration_killed_anywhere_resumes_to_the_same_map) {
     const std::vector<std::string> args{"calibrate", "--config", (kDir / "tiny.json").string(), "--combos", "1.2.2",
-                                        "--jobs", "2"};
+                                        "--seeds", "2", "--jobs", "2"};
     const fs::path a = kDir / "calib_whole", b = kDir / "calib_killed";
     const int kills = kill_and_resume(args, a.string(), b.string());
     BOOST_TEST(kills >= 2);

@@ -86,3 +86,35 @@ BOOST_AUTO_TEST_CASE(calibration_map_precision_monotony_and_provenance) {
     BOOST_TEST(md.find("| 3.0 |") != std::string::npos);  // no spread: two significant figures
     std::filesystem::remove_all(dir);
 }
+
+// Several seeds per point: the curve's standard error at a value is the pooled sd of the two grid points around
+// it over sqrt(seeds) (points 2 and 4 of the envelope 10, 14, 14, 22 bracket 18 deg: sds 3 and 1, four seeds:
+// sqrt((9 + 1) / 2 / 4) = sqrt(5) / 2 deg), the value's ± that over the slope (1.118 / 4 = 0.28 -> "3.0 ± 0.3"),
+// the drop 14 -> 13 within twice its standard error sqrt((1 + 9) / 4) = 1.58 (not beyond the scatter), and a point
+// where some seeds made columns left out of the curve and marked with its count.
+BOOST_AUTO_TEST_CASE(calibration_with_seeds_per_point) {
+    CalibrationCurve c{"x", "x", "force_fraction", {0, 1, 2, 4, 8}, {10, 14, 13, 22, 30}, {"heap", "heap", "heap", "heap", "mixed"}};
+    c.sds = {1, 1, 3, 1, NAN};
+    c.heaps = {4, 4, 4, 4, 2};
+    c.seeds = 4;
+    const CalibrationEntry e = calibrate(c, 18);
+    BOOST_TEST(e.value == 3.0, boost::test_tools::tolerance(1e-8));
+    BOOST_TEST(e.se_deg == std::sqrt(5.0) / 2, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(!calibrate(c, 26).reachable);  // only the mixed point (30 deg) lies above 22
+    MeasuredCell cell;
+    cell.soil = "s", cell.moisture_band = "1-2", cell.angle_min_deg = 17, cell.angle_max_deg = 19, cell.angle_mean_deg = 18;
+    const auto dir = std::filesystem::temp_directory_path() / ("soildem_calseeds_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    write_calibration(dir.string(), {c}, {cell}, "hand", 100, 20, 0, {{"x", 9.0}});  // the curve's own se, not the sweep's 9
+    std::ifstream in(dir / "calibration.md");
+    const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    BOOST_TEST(md.find("| 3.0 ± 0.3 |") != std::string::npos);
+    BOOST_TEST(md.find("2 → 13.0 ± 3.0 ↓") != std::string::npos);
+    BOOST_TEST(md.find("8 → 30.0 (2 of 4 heaps)") != std::string::npos);
+    BOOST_TEST(md.find("(1 points; 0 of them by more") != std::string::npos);
+    BOOST_TEST(md.find("seeds 1–4 at every grid point") != std::string::npos);
+    std::ifstream points(dir / "calibration_points.csv");
+    const std::string csv((std::istreambuf_iterator<char>(points)), std::istreambuf_iterator<char>());
+    BOOST_TEST(csv.find("x,x,force_fraction,8,4,2,mixed,30,") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}
