@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "journal_options.hpp"
 
 #include "soils/src/calibrate.hpp"
 #include "soils/src/sweep.hpp"
@@ -21,6 +22,7 @@ void add_calibrate_command(CLI::App& app) {
     struct Options {
         std::string config, out = "calibration", measured = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table4_measured.csv";
         std::string combos = "all+table1", journal;
+        JournalOptions journal_options;
         int jobs = 2, seeds = 3;
         unsigned long seed = 1;
         bool json = false;
@@ -36,6 +38,7 @@ void add_calibrate_command(CLI::App& app) {
                     "runs already in it are not made again, so a killed calibration resumes; delete it after a change "
                     "that moves trajectories");
     cmd->add_option("--jobs", o->jobs, "runs at a time")->capture_default_str();
+    o->journal_options.add_to(cmd);
     cmd->add_option("--seed", o->seed, "the first seed of every grid point (the confirmation runs take the seeds after the "
                     "grid's)")->capture_default_str();
     cmd->add_option("--seeds", o->seeds, "seeds per grid point: their mean is the curve, their sd its uncertainty")->capture_default_str();
@@ -49,13 +52,15 @@ void add_calibrate_command(CLI::App& app) {
         const auto t0 = std::chrono::steady_clock::now();
         const std::string journal = o->journal.empty() ? o->out + "/calibration_runs.jsonl" : o->journal;
         if (const auto dir = std::filesystem::path(journal).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
-        std::size_t made = 0, reused = 0, confirm_made = 0, confirm_reused = 0;
+        RunCache cache(journal);
+        o->journal_options.apply(cache);
         const auto cells = read_measured(o->measured);
-        const auto curves = calibration_curves(base, all, o->seed, o->seeds, o->jobs, journal, &made, &reused);
-        const auto confirmed = confirm_calibration(base, curves, cells, 3, o->jobs, journal, &confirm_made, &confirm_reused);
+        const auto curves = calibration_curves(base, all, o->seed, o->seeds, o->jobs, cache);
+        const auto confirmed = confirm_calibration(base, curves, cells, 3, o->jobs, cache);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        write_calibration(o->out, curves, cells, o->config.empty() ? "(defaults)" : o->config, wall, made + confirm_made,
-                          reused + confirm_reused, {}, confirmed);
+        o->journal_options.finish(cache, journal);
+        write_calibration(o->out, curves, cells, o->config.empty() ? "(defaults)" : o->config, wall, cache.made(), cache.reused(),
+                          {}, confirmed);
         if (o->json) print_json(calibration_json(curves, cells));
     });
 }

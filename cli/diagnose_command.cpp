@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "journal_options.hpp"
 
 #include "soils/src/diagnose.hpp"
 
@@ -50,6 +51,7 @@ void add_diagnose_command(CLI::App& app) {
     struct Options {
         std::string measured, baseline, config, candidates = "all", out = "diagnosis";
         DiagnoseOptions d;
+        JournalOptions journal_options;
         bool json = false, quiet = false;
     };
     auto o = std::make_shared<Options>();
@@ -65,6 +67,7 @@ void add_diagnose_command(CLI::App& app) {
     cmd->add_option("--bic-threshold", o->d.bic_threshold, "name an effect only when delta BIC <= this")->capture_default_str();
     cmd->add_flag("--json", o->json, "print the figures as JSON");
     cmd->add_flag("--quiet", o->quiet, "no progress lines");
+    o->journal_options.add_to(cmd);
     cmd->callback([o] {
         require(o->d.jobs >= 1 && o->d.jobs <= 64, "jobs", o->d.jobs, "[1, 64]");
         require(o->d.bic_threshold < 0, "bic-threshold", o->d.bic_threshold, "(-inf, 0)");
@@ -73,8 +76,10 @@ void add_diagnose_command(CLI::App& app) {
         const auto cands = parse_candidates(o->candidates);
         std::filesystem::create_directories(o->out);
         RunCache cache(o->out + "/runs.jsonl");  // resumable: runs already journalled are not repeated
+        o->journal_options.apply(cache);
         o->d.progress = !o->quiet && !o->json;
         const Diagnosis d = diagnose(base, rows, cands, o->d, cache);
+        o->journal_options.finish(cache, o->out + "/runs.jsonl");
         std::ostringstream cmdline;
         cmdline << "soildem diagnose --measured " << o->measured << " --baseline " << o->baseline
                 << (o->config.empty() ? "" : " --config " + o->config) << " --candidates " << o->candidates << " --seeds "

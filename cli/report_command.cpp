@@ -376,24 +376,23 @@ void add_report_command(CLI::App& app) {
             const auto t0 = std::chrono::steady_clock::now();
             std::filesystem::create_directories(r->out + "/" + scenario);
             // journalled beside the map, as the sweep keeps its runs: a resumed reproduce makes only what is new
-            std::size_t made = 0, reused = 0, confirm_made = 0, confirm_reused = 0;
-            const std::string journal = r->out + "/" + scenario + "/calibration_runs.jsonl";
+            RunCache journal(r->out + "/" + scenario + "/calibration_runs.jsonl");
             const auto cells = read_measured(kData + "table4_measured.csv");
             const ReposeConfig scenario_b = load_config(config);
-            const auto curves = calibration_curves(scenario_b, all, 1, 3, r->jobs, journal, &made, &reused);
-            const auto confirmed = confirm_calibration(scenario_b, curves, cells, 3, r->jobs, journal, &confirm_made, &confirm_reused);
+            const auto curves = calibration_curves(scenario_b, all, 1, 3, r->jobs, journal);
+            const auto confirmed = confirm_calibration(scenario_b, curves, cells, 3, r->jobs, journal);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_calibration(r->out + "/" + scenario, curves, cells, "soils/scenarios/" + scenario + ".json", wall,
-                              made + confirm_made, reused + confirm_reused, spread, confirmed);
+                              journal.made(), journal.reused(), spread, confirmed);
         }
         if (r->sensitivity) {  // the open choices over their plausible ranges, scenario B (before the ledger reads it)
             std::fprintf(stderr, "[sensitivity] Morris study of the open choices ...\n");
             SensitivityOptions so;
             so.jobs = r->jobs;
-            so.journal = r->out + "/sensitivity/sensitivity_runs.jsonl";
             std::filesystem::create_directories(r->out + "/sensitivity");
+            RunCache journal(r->out + "/sensitivity/sensitivity_runs.jsonl");
             const SensitivityStudy st = run_sensitivity(load_config(std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/table3_with_choices.json"),
-                                                        "soils/scenarios/table3_with_choices.json", representative_combinations(), so);
+                                                        "soils/scenarios/table3_with_choices.json", representative_combinations(), so, journal);
             write_sensitivity(r->out + "/sensitivity", st, read_measured(kData + "table4_measured.csv"),
                               read_paper_table6(kData + "table6_paper_recommendation.csv"));
         }

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "journal_options.hpp"
 
 #include "soils/src/sensitivity.hpp"
 
@@ -20,7 +21,8 @@ namespace soildem::cli {
 void add_sensitivity_command(CLI::App& app) {
     struct Options {
         std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/table3_with_choices.json";
-        std::string combos = "representative", out = "sensitivity", journal, shard = "0/1";
+        std::string combos = "representative", out = "sensitivity", journal;
+        JournalOptions journal_options;
         std::string measured = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table4_measured.csv";
         std::string table6 = std::string(SOILDEM_SOURCE_DIR) + "/soils/data/table6_paper_recommendation.csv";
         SensitivityOptions s;
@@ -37,34 +39,34 @@ void add_sensitivity_command(CLI::App& app) {
     cmd->add_option("--out", o->out, "output folder (sensitivity.md, .csv, .json, figures/)")->capture_default_str();
     cmd->add_option("--journal", o->journal, "JSON-lines file of the runs made (default OUT/sensitivity_runs.jsonl): runs in it "
                     "are not made again, so a killed study resumes and shards share it")->capture_default_str();
-    cmd->add_option("--shard", o->shard, "I/N: make every N-th run starting at I; the shard that finds every run in the journal writes the report")->capture_default_str();
+    o->journal_options.add_to(cmd);
     cmd->add_option("--jobs", o->s.jobs, "runs at a time (one thread each)")->capture_default_str();
     cmd->add_option("--measured", o->measured, "measured cells (Table 4 format)")->capture_default_str();
     cmd->add_option("--table6", o->table6, "the paper's recommendations (Table 6 format)")->capture_default_str();
     cmd->add_flag("--json", o->json, "print the study as JSON only");
     cmd->callback([o] {
         validate(o->s);  // before anything is written
-        o->s.shard = parse_shard(o->shard);
         const ReposeConfig scenario = load_config(o->config);
         const std::vector<ModelChoice> models =
             o->combos == "representative" ? representative_combinations() : parse_combination_list(o->combos);
         const auto cells = read_measured(o->measured);
         const auto table6 = read_paper_table6(o->table6);
         std::filesystem::create_directories(o->out);
-        o->s.journal = o->journal.empty() ? o->out + "/sensitivity_runs.jsonl" : o->journal;
+        const std::string journal = o->journal.empty() ? o->out + "/sensitivity_runs.jsonl" : o->journal;
+        RunCache cache(journal);
+        o->journal_options.apply(cache);
         std::string name = o->config;  // as the report names it: relative to the source tree when inside it
         if (const std::string root = std::string(SOILDEM_SOURCE_DIR) + "/"; name.rfind(root, 0) == 0) name = name.substr(root.size());
-        const SensitivityStudy st = run_sensitivity(scenario, name, models, o->s);
-        if (st.complete()) write_sensitivity(o->out, st, cells, table6);
+        const SensitivityStudy st = run_sensitivity(scenario, name, models, o->s, cache);
+        o->journal_options.finish(cache, journal);
+        write_sensitivity(o->out, st, cells, table6);
         if (o->json) {
             json j = to_json(st);
             j["out"] = o->out;
             print_json(j);
             return;
         }
-        std::printf("%zu runs planned, %zu made now, %zu not in the journal yet%s (%.0f s)\n", st.runs, st.made, st.missing,
-                    st.complete() ? "" : ": other shards' runs; the shard that finds them all writes the report", st.wall_s);
-        if (!st.complete()) return;
+        std::printf("%zu runs planned, %zu made now (%.0f s)\n", st.runs, st.made, st.wall_s);
         for (const auto& c : st.combinations) {
             std::printf("%s %s: noise mu* 95 %% limit %.2f deg, column fraction %.2f\n", c.id.c_str(), c.combination.c_str(),
                         c.noise.upper95, c.column_fraction);

@@ -8,7 +8,7 @@ jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 build_type="${BUILD_TYPE:-Release}"
 
 packages=(build-essential cmake libeigen3-dev libgsl-dev libboost-test-dev libhdf5-dev gnuplot-nox
-          libcli11-dev nlohmann-json3-dev libbenchmark-dev)
+          libcli11-dev nlohmann-json3-dev libbenchmark-dev parallel)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -100,8 +100,7 @@ void insert_point(CalibrationCurve& c, std::size_t at, double value, const GridP
 }  // namespace
 
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
-                                                 unsigned long first_seed, int seeds, int jobs, const std::string& journal,
-                                                 std::size_t* made, std::size_t* reused) {
+                                                 unsigned long first_seed, int seeds, int jobs, RunCache& cache) {
     std::vector<CalibrationCurve> curves;
     std::vector<std::pair<std::size_t, double>> points;  // (curve, value), curve by curve
     for (const ModelChoice& m : models) {
@@ -117,7 +116,6 @@ std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const
         for (const double value : grid) points.emplace_back(curves.size(), value);
         curves.push_back(c);
     }
-    RunCache cache(journal);
     const std::vector<GridPoint> grid = run_points(base, curves, points, cache, jobs, "calibrate:");
     for (std::size_t k = 0; k < points.size(); ++k) {
         CalibrationCurve& c = curves[points[k].first];
@@ -141,14 +139,11 @@ std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const
         insert_point(c, static_cast<std::size_t>(at), extra[e].second, more[e]);
         ++c.refined;
     }
-    if (made) *made = cache.made();
-    if (reused) *reused = cache.reused();
     return curves;
 }
 
 std::vector<Confirmation> confirm_calibration(const ReposeConfig& base, const std::vector<CalibrationCurve>& curves,
-                                              const std::vector<MeasuredCell>& cells, int seeds, int jobs, const std::string& journal,
-                                              std::size_t* made, std::size_t* reused) {
+                                              const std::vector<MeasuredCell>& cells, int seeds, int jobs, RunCache& cache) {
     std::vector<Confirmation> out;
     std::vector<ReposeConfig> runs;
     for (const CalibrationCurve& c0 : curves) {
@@ -165,11 +160,8 @@ std::vector<Confirmation> confirm_calibration(const ReposeConfig& base, const st
         for (int s = 0; s < seeds; ++s) runs.push_back(grid_point(base, c, f.value, c.first_seed + c.seeds + s));
         out.push_back(f);
     }
-    RunCache cache(journal);
     std::vector<std::string> states;
     const std::vector<double> angles = simulate(runs, cache, jobs, progress_lines("calibrate (confirming):"), false, &states);
-    if (made) *made = cache.made();
-    if (reused) *reused = cache.reused();
     for (std::size_t k = 0; k < out.size(); ++k) {
         out[k].angles.assign(angles.begin() + k * seeds, angles.begin() + (k + 1) * seeds);
         out[k].states.assign(states.begin() + k * seeds, states.begin() + (k + 1) * seeds);

@@ -9,6 +9,7 @@
 
 #include "measured.hpp"
 #include "repose/config.hpp"
+#include "run_cache.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -61,11 +62,10 @@ std::pair<std::string, std::vector<double>> calibration_grid(CohesionId);
 /// curve jumps from a heap to a column (or to a point where some seeds made columns) between two grid points,
 /// once more at their midpoint (geometric when the two differ by more than 4x), so the jump is located to half
 /// its interval.
-/// Through a RunCache (soils/src/run_cache.hpp): with a `journal` file, runs already in it are not made again;
-/// `made`, if given, receives how many runs this call made.
+/// Through `cache` (soils/src/run_cache.hpp): with a journal, runs already in it are not made again; a shared
+/// one splits the runs between processes.
 std::vector<CalibrationCurve> calibration_curves(const ReposeConfig& base, const std::vector<ModelChoice>& models,
-                                                 unsigned long first_seed, int seeds, int jobs, const std::string& journal = "",
-                                                 std::size_t* made = nullptr, std::size_t* reused = nullptr);
+                                                 unsigned long first_seed, int seeds, int jobs, RunCache& cache);
 
 /// The value whose (monotone, interpolated) angle equals target_deg.
 CalibrationEntry calibrate(const CalibrationCurve&, double target_deg);
@@ -81,8 +81,7 @@ struct Confirmation {
 /// For each curve that reaches a cell: its calibrated value for the middle one of the cells it reaches, run at
 /// `seeds` fresh seeds (the ones after the curve's own), through the journal.
 std::vector<Confirmation> confirm_calibration(const ReposeConfig& base, const std::vector<CalibrationCurve>&,
-                                              const std::vector<MeasuredCell>&, int seeds, int jobs, const std::string& journal,
-                                              std::size_t* made = nullptr, std::size_t* reused = nullptr);
+                                              const std::vector<MeasuredCell>&, int seeds, int jobs, RunCache& cache);
 
 /// The seeds' sd of each combination's angle at the scenario's values [deg], by id: the scatter a calibrated
 /// value inherits when its curve has one seed per point (no sds). Empty: such values are given to two

@@ -37,7 +37,7 @@ std::optional<SensitivityPoints> read_sensitivity(const std::string& study_dir) 
     std::ifstream in(file);
     if (!in) return std::nullopt;
     const json j = json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.value("complete", false)) return std::nullopt;
+    if (j.is_discarded() || !j.contains("combinations")) return std::nullopt;
     SensitivityPoints out{"sensitivity/sensitivity.json", {}};
     for (const json& c : j["combinations"]) {
         auto& pts = out.points[c["combination"].get<std::string>()];

@@ -2,8 +2,10 @@
 
 #include "repose/engine.hpp"
 #include "repose/repose.hpp"
+#include "run_lock.hpp"
 #include "run_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,9 +19,25 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 namespace soildem {
+
+Shard parse_shard(const std::string& text) {
+    const auto slash = text.find('/');
+    Shard s;
+    try {
+        if (slash == std::string::npos) throw std::invalid_argument(text);
+        s.index = std::stoi(text.substr(0, slash));
+        s.count = std::stoi(text.substr(slash + 1));
+    } catch (const std::exception&) {
+        throw InvalidParameter("--shard '" + text + "' must be I/N with integers 0 <= I < N");
+    }
+    if (s.count < 1 || s.index < 0 || s.index >= s.count)
+        throw InvalidParameter("--shard '" + text + "' must be I/N with 0 <= I < N");
+    return s;
+}
 
 namespace {
 
@@ -51,43 +69,94 @@ bool is_record(const nlohmann::json& j) {
 }  // namespace
 
 RunCache::RunCache(std::string file) : file_(std::move(file)) {
+    std::lock_guard<std::mutex> g(lock_);
+    read_new_lines();
+}
+
+void RunCache::read_new_lines() {
     if (file_.empty() || !std::filesystem::exists(file_)) return;
     const LockedJournal journal(file_);
-    std::string text;
+    std::string text;  // what others (and this process) appended since the last read
     {
         std::ifstream in(file_, std::ios::binary);
+        in.seekg(static_cast<std::streamoff>(read_to_));
         std::ostringstream s;
         s << in.rdbuf();
         text = s.str();
     }
     // A kill while a line was being written leaves it without its newline; the next line would be glued to it
     // and lost too. A complete record that only lacks the newline gets it; anything else is cut off (that run
-    // is simply made again).
+    // is simply made again). Lines are written whole under the journal's lock, so under it a line without its
+    // newline is always a killed writer's.
     if (!text.empty() && text.back() != '\n') {
         const std::size_t start = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
         if (is_record(nlohmann::json::parse(text.substr(start), nullptr, false))) {
             journal.append("\n");
             text += '\n';
         } else {
-            if (::ftruncate(journal.fd, static_cast<off_t>(start)) != 0)
+            if (::ftruncate(journal.fd, static_cast<off_t>(read_to_ + start)) != 0)
                 throw std::runtime_error("cannot repair the run journal " + file_ + ": " + std::strerror(errno));
             text.resize(start);
         }
     }
+    read_to_ += text.size();
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
         const auto j = nlohmann::json::parse(line, nullptr, false);
         if (!is_record(j)) continue;
         const auto number = [&](const char* name) { return j.contains(name) && j[name].is_number() ? j[name].get<double>() : NAN; };
-        angle_[j["key"]] = {j["angle_deg"].is_null() ? NAN : j["angle_deg"].get<double>(), j.value("heap_state", std::string()),
-                            {number("particle_steps"), number("wall_s")}};
+        const std::string key = j["key"];
+        Entry e{j["angle_deg"].is_null() ? NAN : j["angle_deg"].get<double>(), j.value("heap_state", std::string()),
+                {number("particle_steps"), number("wall_s")}};
+        const auto [it, fresh] = angle_.try_emplace(key, e);
+        if (!fresh) {
+            // this process's own line read back (store() keeps it already) is not a second making of the run
+            if (own_lines_.erase(key) == 0) ++duplicates_;
+            e.asked = it->second.asked;
+            it->second = e;
+        }
     }
+}
+
+void RunCache::share(Shard shard) {
+    if (file_.empty()) throw InvalidParameter("--shard needs a run journal: the shards share it");
+    shared_ = true;
+    shard_ = shard;
+    std::filesystem::create_directories(file_ + ".locks");
+}
+
+void RunCache::refresh() {
+    std::lock_guard<std::mutex> g(lock_);
+    read_new_lines();
+}
+
+std::string RunCache::lock_path(const std::string& key) const {
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a: the same name in every process, whatever its build
+    for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+    char name[32];
+    std::snprintf(name, sizeof name, "%016llx.lock", static_cast<unsigned long long>(h));
+    return file_ + ".locks/" + name;
+}
+
+std::size_t RunCache::duplicate_lines() {
+    refresh();
+    std::lock_guard<std::mutex> g(lock_);
+    return duplicates_;
+}
+
+std::size_t RunCache::unused_keys() {
+    refresh();
+    std::lock_guard<std::mutex> g(lock_);
+    std::size_t n = 0;
+    for (const auto& [key, e] : angle_) n += !e.asked;
+    return n;
 }
 
 bool RunCache::find(const std::string& key, double& angle, std::string& state) {
     std::lock_guard<std::mutex> g(lock_);
     const auto it = angle_.find(key);
     if (it == angle_.end()) return false;
+    it->second.asked = true;
     angle = it->second.angle;
     state = it->second.state;
     return true;
@@ -101,9 +170,10 @@ RunCost RunCache::cost(const std::string& key) {
 
 void RunCache::store(const std::string& key, double angle, const std::string& state, RunCost cost) {
     std::lock_guard<std::mutex> g(lock_);
-    angle_[key] = {angle, state, cost};
+    angle_[key] = {angle, state, cost, true};
     ++made_;
     if (file_.empty()) return;
+    own_lines_.insert(key);
     nlohmann::json line{{"key", key}, {"angle_deg", angle}, {"heap_state", state}};
     if (std::isfinite(cost.particle_steps)) line["particle_steps"] = cost.particle_steps;
     if (std::isfinite(cost.wall_s)) line["wall_s"] = cost.wall_s;
@@ -134,8 +204,8 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
     }
     std::size_t done = 0;
     Serial serial;
-    run_jobs(todo.size(), jobs, [&](std::size_t t) {
-        ReposeConfig c = configs[todo[t]];
+    const auto make = [&](std::size_t i) {
+        ReposeConfig c = configs[i];
         c.numerics.progress = false;
         c.numerics.threads = 1;
         double a = NAN;
@@ -149,15 +219,58 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
         } catch (const Unstable&) {
             if (!unstable_is_nan) throw;
         }
-        angle[todo[t]] = a;
-        state[todo[t]] = s;
-        cost[todo[t]] = rc;
-        cache.store(key[todo[t]], a, s, rc);
+        angle[i] = a;
+        state[i] = s;
+        cost[i] = rc;
+        cache.store(key[i], a, s, rc);
+    };
+    const auto count = [&] {
         serial([&] {
             ++done;
             if (progress) progress(done, todo.size());
         });
-    });
+    };
+    if (cache.complete_only() && !todo.empty())
+        throw IncompleteJournal(std::to_string(todo.size()) + " of the " + std::to_string(configs.size()) +
+                                " runs of this stage are not in the journal: a shard has not finished (or was run with "
+                                "another configuration); run the shards, then the merge");
+    if (!cache.shared()) {
+        run_jobs(todo.size(), jobs, [&](std::size_t t) {
+            make(todo[t]);
+            count();
+        });
+    } else {
+        // this shard's runs first, then the others' from a place of its own (shards spread over what is left);
+        // each under its lock, made only if the journal still lacks it once the lock is held
+        const Shard sh = cache.shard();
+        std::stable_partition(todo.begin(), todo.end(), [&](std::size_t i) { return static_cast<int>(i % sh.count) == sh.index; });
+        const auto theirs = static_cast<std::ptrdiff_t>(std::count_if(todo.begin(), todo.end(), [&](std::size_t i) {
+            return static_cast<int>(i % sh.count) == sh.index; }));
+        if (const std::ptrdiff_t rest = static_cast<std::ptrdiff_t>(todo.size()) - theirs; rest > 0)
+            std::rotate(todo.begin() + theirs, todo.begin() + theirs + (rest * sh.index) / sh.count, todo.end());
+        const auto attempt = [&](std::size_t i, bool wait) {
+            const RunLock held(cache.lock_path(key[i]), wait);
+            if (!held.held()) return false;
+            cache.refresh();
+            if (cache.find(key[i], angle[i], state[i]) && (unstable_is_nan || std::isfinite(angle[i]))) {
+                cost[i] = cache.cost(key[i]);
+                cache.count_reuse();
+            } else {
+                make(i);
+            }
+            return true;
+        };
+        std::vector<std::size_t> held_elsewhere;
+        run_jobs(todo.size(), jobs, [&](std::size_t t) {
+            if (attempt(todo[t], false)) return count();
+            serial([&] { held_elsewhere.push_back(todo[t]); });
+        });
+        std::sort(held_elsewhere.begin(), held_elsewhere.end());  // the pool's order is not fixed
+        run_jobs(held_elsewhere.size(), jobs, [&](std::size_t t) {
+            attempt(held_elsewhere[t], true);  // waits for its maker; made here if the maker died without it
+            count();
+        });
+    }
     for (const auto& [i, j] : copies) {
         angle[i] = angle[j];
         state[i] = state[j];
@@ -166,6 +279,21 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
     if (states) *states = std::move(state);
     if (costs) *costs = std::move(cost);
     return angle;
+}
+
+JournalCheck check_journal(RunCache& cache) {
+    JournalCheck c;
+    c.duplicate_lines = cache.duplicate_lines();
+    c.foreign_runs = cache.unused_keys();
+    c.made_here = cache.made();
+    c.runs = cache.made() + cache.reused();
+    return c;
+}
+
+std::string JournalCheck::line(const std::string& file) const {
+    return "journal " + file + ": this plan's " + std::to_string(runs) + " runs all present (" + std::to_string(made_here) +
+           " made by this process), " + std::to_string(duplicate_lines) + " lines repeating a run, " +
+           std::to_string(foreign_runs) + " runs of another plan or configuration";
 }
 
 MadeBy record_made_by(const std::string& file, double wall, std::size_t made, std::size_t reused) {

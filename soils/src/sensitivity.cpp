@@ -91,7 +91,7 @@ void validate(const SensitivityOptions& o) {
 }
 
 SensitivityStudy run_sensitivity(const ReposeConfig& scenario, const std::string& name, const std::vector<ModelChoice>& models,
-                                 const SensitivityOptions& o) {
+                                 const SensitivityOptions& o, RunCache& cache) {
     const auto t0 = std::chrono::steady_clock::now();
     validate(o);
     SensitivityStudy st;
@@ -123,33 +123,17 @@ SensitivityStudy run_sensitivity(const ReposeConfig& scenario, const std::string
         st.combinations.push_back(std::move(c));
     }
     st.runs = all.size();
-    std::vector<ReposeConfig> mine;
-    for (std::size_t k = 0; k < all.size(); ++k)
-        if (static_cast<int>(k % o.shard.count) == o.shard.index) mine.push_back(all[k]);
-    {
-        RunCache cache(o.journal);
-        simulate(mine, cache, o.jobs, progress_lines("sensitivity:"), true);
-        st.made = cache.made();
-    }
-    RunCache journal(o.journal);  // every shard's runs, as the journal has them now
-    std::vector<double> angle(all.size(), NAN);
-    std::vector<std::string> state(all.size());
-    std::vector<RunCost> cost(all.size());
-    for (std::size_t k = 0; k < all.size(); ++k) {
-        const std::string key = to_json(all[k]).dump();
-        if (!journal.find(key, angle[k], state[k])) {
-            ++st.missing;
-            continue;
-        }
-        cost[k] = journal.cost(key);
-    }
+    std::vector<std::string> state;
+    std::vector<RunCost> cost;
+    const std::size_t made_before = cache.made();
+    const std::vector<double> angle = simulate(all, cache, o.jobs, progress_lines("sensitivity:"), true, &state, &cost);
+    st.made = cache.made() - made_before;
     st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!o.journal.empty()) {
-        const std::filesystem::path dir = std::filesystem::path(o.journal).parent_path();
+    if (!cache.file().empty()) {
+        const std::filesystem::path dir = std::filesystem::path(cache.file()).parent_path();
         st.made_by = record_made_by((dir.empty() ? std::filesystem::path(".") : dir).string() + "/made_by.json", st.wall_s, st.made,
-                                    st.runs - st.made - st.missing);
+                                    st.runs - st.made);
     }
-    if (!st.complete()) return st;
     std::size_t next = 0;
     double pooled_var = 0;  // for a combination whose scenario values make columns (no seeds' sd of its own)
     int pooled_n = 0;

@@ -9,9 +9,8 @@
 // angle of repose to difference: its steps are left out of the indices, counted, and the probability of a
 // column over the plausible box is reported apart.
 //
-// Runs go through a RunCache journal (OUT/sensitivity_runs.jsonl): a killed study resumes; `--shard I/N`
-// makes every N-th run, several shards may share the journal (it is locked), and whichever finds every run in
-// it writes the report.
+// Runs go through a RunCache journal (OUT/sensitivity_runs.jsonl): a killed study resumes, and shards of a job
+// array share it (RunCache::share: each makes its part first, then whatever no other is making).
 #pragma once
 
 #include "measured.hpp"
@@ -53,9 +52,7 @@ std::vector<ModelChoice> representative_combinations();
 struct SensitivityOptions {
     int trajectories = 10, levels = 4, seeds = 5;
     std::uint64_t design_seed = 1;  ///< the Morris design's random numbers (the runs' seeds are 1..)
-    Shard shard{};
     int jobs = 2;
-    std::string journal;
 };
 
 /// Throws InvalidParameter naming the first option outside its range.
@@ -85,18 +82,17 @@ struct SensitivityStudy {
     std::string scenario;
     SensitivityOptions options;
     std::vector<CombinationSensitivity> combinations;
-    std::size_t runs = 0, missing = 0;  ///< runs in the plan; of them not in the journal (other shards)
+    std::size_t runs = 0;               ///< runs in the plan
     std::size_t made = 0;               ///< made by this call
     double wall_s = 0;                  ///< this call's wall time
     double floor_deg = 0;               ///< atan(2 d / D): one layer of spheres, the height method's lowest heap
     MadeBy made_by;                     ///< the calls that made the journal's runs (JOURNAL's folder/made_by.json)
-    bool complete() const { return missing == 0; }
 };
 
-/// Plans the study, makes this shard's runs that the journal lacks, and reads back every run it has; the
-/// indices are computed when the study is complete.
+/// Plans the study, makes the runs the journal (`cache`) lacks (a shared one: with the other shards) and computes
+/// the indices. The calls that made the journal's runs are recorded in made_by.json beside it.
 SensitivityStudy run_sensitivity(const ReposeConfig& scenario, const std::string& scenario_name,
-                                 const std::vector<ModelChoice>&, const SensitivityOptions&);
+                                 const std::vector<ModelChoice>&, const SensitivityOptions&, RunCache& cache);
 
 nlohmann::json to_json(const SensitivityStudy&);
 

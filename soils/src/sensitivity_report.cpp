@@ -84,50 +84,44 @@ nlohmann::json to_json(const SensitivityStudy& st) {
     j["seeds"] = st.options.seeds;
     j["design_seed"] = st.options.design_seed;
     j["runs"] = st.runs;
-    j["missing"] = st.missing;
     j["made_now"] = st.made;
-    j["complete"] = st.complete();
     j["single_layer_deg"] = st.floor_deg;
     j["made_by"] = {{"wall_time_s", st.made_by.wall_s}, {"runs_made", st.made_by.runs}};
     j["combinations"] = nlohmann::json::array();
     for (const CombinationSensitivity& c : st.combinations) {
         nlohmann::json cj{{"id", c.id}, {"combination", c.combination}};
-        if (st.complete()) {
-            cj["seed_sd_deg"] = number_or_null(c.seed_sd);
-            cj["seed_sd_pooled"] = c.seed_sd_pooled;
-            cj["noise_mu_star"] = c.noise.mu_star;
-            cj["noise_upper95"] = c.noise.upper95;
-            cj["column_fraction"] = c.column_fraction;
-            cj["single_layer_heaps"] = at_floor(c, st.floor_deg);
-            cj["particle_steps"] = number_or_null(c.cost.particle_steps);
-            cj["wall_s"] = number_or_null(c.cost.wall_s);
-            const SeedStatistics b = all_seeds(c.base), f = all_seeds(c.fine);
-            cj["base_angles_deg"] = c.base;
-            cj["base_states"] = c.base_states;
-            cj["half_dt_angles_deg"] = c.fine;
-            cj["half_dt_states"] = c.fine_states;
-            cj["half_dt_shift_deg"] = number_or_null(f.mean - b.mean);
-            cj["half_dt_shift_sd_deg"] = number_or_null(shift_sd(b, f));
-            cj["point_angles_deg"] = c.angles;
-            cj["point_states"] = c.states;
-        }
+        cj["seed_sd_deg"] = number_or_null(c.seed_sd);
+        cj["seed_sd_pooled"] = c.seed_sd_pooled;
+        cj["noise_mu_star"] = c.noise.mu_star;
+        cj["noise_upper95"] = c.noise.upper95;
+        cj["column_fraction"] = c.column_fraction;
+        cj["single_layer_heaps"] = at_floor(c, st.floor_deg);
+        cj["particle_steps"] = number_or_null(c.cost.particle_steps);
+        cj["wall_s"] = number_or_null(c.cost.wall_s);
+        const SeedStatistics b = all_seeds(c.base), f = all_seeds(c.fine);
+        cj["base_angles_deg"] = c.base;
+        cj["base_states"] = c.base_states;
+        cj["half_dt_angles_deg"] = c.fine;
+        cj["half_dt_states"] = c.fine_states;
+        cj["half_dt_shift_deg"] = number_or_null(f.mean - b.mean);
+        cj["half_dt_shift_sd_deg"] = number_or_null(shift_sd(b, f));
+        cj["point_angles_deg"] = c.angles;
+        cj["point_states"] = c.states;
         cj["factors"] = nlohmann::json::array();
         for (std::size_t i = 0; i < c.factors.size(); ++i) {
             const OpenChoice& f = c.factors[i];
             nlohmann::json fj{{"name", f.name}, {"what", f.what}, {"unit", f.unit}, {"low", f.lo}, {"high", f.hi},
                               {"scale", f.log_scale ? "log" : "linear"}, {"source", f.source}};
-            if (st.complete()) {
-                const MorrisIndex& m = c.indices[i];
-                fj["mu_deg"] = number_or_null(m.mu);
-                fj["mu_star_deg"] = number_or_null(m.mu_star);
-                fj["mu_star_se_deg"] = number_or_null(m.mu_star_se);
-                fj["sigma_deg"] = number_or_null(m.sigma);
-                fj["steps"] = m.steps;
-                fj["steps_with_a_column"] = m.skipped;
-                fj["noise_mu_star_deg"] = c.factor_noise[i].mu_star;
-                fj["noise_upper95_deg"] = c.factor_noise[i].upper95;
-                fj["above_noise"] = std::isfinite(m.mu_star) && m.mu_star > c.factor_noise[i].upper95;
-            }
+            const MorrisIndex& m = c.indices[i];
+            fj["mu_deg"] = number_or_null(m.mu);
+            fj["mu_star_deg"] = number_or_null(m.mu_star);
+            fj["mu_star_se_deg"] = number_or_null(m.mu_star_se);
+            fj["sigma_deg"] = number_or_null(m.sigma);
+            fj["steps"] = m.steps;
+            fj["steps_with_a_column"] = m.skipped;
+            fj["noise_mu_star_deg"] = c.factor_noise[i].mu_star;
+            fj["noise_upper95_deg"] = c.factor_noise[i].upper95;
+            fj["above_noise"] = std::isfinite(m.mu_star) && m.mu_star > c.factor_noise[i].upper95;
             cj["factors"].push_back(fj);
         }
         j["combinations"].push_back(cj);

@@ -16,21 +16,6 @@ namespace soildem {
 
 namespace fs = std::filesystem;
 
-Shard parse_shard(const std::string& text) {
-    const auto slash = text.find('/');
-    Shard s;
-    try {
-        if (slash == std::string::npos) throw std::invalid_argument(text);
-        s.index = std::stoi(text.substr(0, slash));
-        s.count = std::stoi(text.substr(slash + 1));
-    } catch (const std::exception&) {
-        throw InvalidParameter("--shard '" + text + "' must be I/N with integers 0 <= I < N");
-    }
-    if (s.count < 1 || s.index < 0 || s.index >= s.count)
-        throw InvalidParameter("--shard '" + text + "' must be I/N with 0 <= I < N");
-    return s;
-}
-
 std::vector<ModelChoice> parse_combination_list(const std::string& text) {
     std::vector<ModelChoice> models;
     auto add = [&](const ModelChoice& m) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "repose/config.hpp"
+#include "run_cache.hpp"  // Shard
 
 #include <nlohmann/json.hpp>
 
@@ -20,11 +21,6 @@ struct SweepRun {
     unsigned long seed = 1;
     std::string stem;  ///< file name without extension, e.g. "3.3.3_HSD-mindlin-JKR_seed2"
 };
-
-struct Shard {
-    int index = 0, count = 1;  ///< this job takes runs k with k % count == index
-};
-Shard parse_shard(const std::string& text);  ///< "I/N", 0 <= I < N
 
 /// The combinations of `--combos`: "all" (the 17 of Table 2), "table1" (the nine of Table 1 not in Table 2,
 /// table1_combinations()), "all+table1" (both, the 17 first), or a comma-separated list whose items are any of

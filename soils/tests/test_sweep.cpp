@@ -131,9 +131,12 @@ BOOST_AUTO_TEST_CASE(calibration_resumes_from_its_journal) {
         return n;
     };
     const std::vector<ModelChoice> one = {parse_combination("3.2.1")};
-    const auto first = calibration_curves(tiny(), one, 1, 1, 2, journal.string());
+    RunCache cache(journal.string());
+    const auto first = calibration_curves(tiny(), one, 1, 1, 2, cache);
     BOOST_TEST(lines() == first.front().values.size());  // one journal line per run made
-    const auto again = calibration_curves(tiny(), one, 1, 1, 2, journal.string());
+    RunCache reread(journal.string());
+    const auto again = calibration_curves(tiny(), one, 1, 1, 2, reread);
+    BOOST_TEST(reread.made() == 0u);
     BOOST_TEST(lines() == first.front().values.size());  // nothing made again
     BOOST_TEST(again.front().angles == first.front().angles);
     fs::remove(journal);
