@@ -20,7 +20,15 @@ struct JournalOptions {
     void add_to(CLI::App* cmd) {
         cmd->add_option("--shard", shard, "I/N: one of N processes sharing the run journal (a job array): it makes the N-th "
                         "part of each stage's runs starting at I, then any run no other process is making, so every shard "
-                        "ends with the whole result");
+                        "ends with the whole result")
+            ->check([](const std::string& text) {  // refused before anything is written
+                try {
+                    parse_shard(text);
+                    return std::string();
+                } catch (const std::exception& e) {
+                    return std::string(e.what());
+                }
+            });
         cmd->add_flag("--merge", merge, "make no run: write the outputs from the journal the shards filled, refusing if a "
                       "run is missing, was made twice or is of another configuration");
     }

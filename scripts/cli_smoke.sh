@@ -100,6 +100,8 @@ if "$soildem" sensitivity --help >/dev/null 2>&1; then
   check "sensitivity refuses one trajectory" refused "trajectories = 1" sensitivity --trajectories 1 --out "$tmp/sens"
   check "sensitivity refuses a shard beyond the count" refused "--shard '2/2'" sensitivity --shard 2/2 --out "$tmp/sens"
   check "a refused sensitivity study writes nothing" test ! -e "$tmp/sens"
+  check "calibrate refuses a shard beyond the count" refused "--shard '3/2'" calibrate --shard 3/2 --out "$tmp/cal"
+  check "a refused calibration writes nothing" test ! -e "$tmp/cal"
 fi
 
 echo "cli_smoke: $passed passed, $failed failed"
