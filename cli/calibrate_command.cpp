@@ -59,6 +59,7 @@ void add_calibrate_command(CLI::App& app) {
         const auto confirmed = confirm_calibration(base, curves, cells, 3, o->jobs, cache);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         o->journal_options.finish(cache, journal);
+        const RunLock writing = o->journal_options.outputs(o->out);
         write_calibration(o->out, curves, cells, o->config.empty() ? "(defaults)" : o->config, wall, cache.made(), cache.reused(),
                           {}, confirmed);
         if (o->json) print_json(calibration_json(curves, cells));

@@ -80,6 +80,7 @@ void add_diagnose_command(CLI::App& app) {
         o->d.progress = !o->quiet && !o->json;
         const Diagnosis d = diagnose(base, rows, cands, o->d, cache);
         o->journal_options.finish(cache, o->out + "/runs.jsonl");
+        const RunLock writing = o->journal_options.outputs(o->out);
         std::ostringstream cmdline;
         cmdline << "soildem diagnose --measured " << o->measured << " --baseline " << o->baseline
                 << (o->config.empty() ? "" : " --config " + o->config) << " --candidates " << o->candidates << " --seeds "

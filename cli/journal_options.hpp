@@ -37,6 +37,8 @@ struct JournalOptions {
         if (!shard.empty()) cache.share(parse_shard(shard));
         if (merge) cache.require_complete();
     }
+    /// Held while the command writes its outputs into `dir`: every shard writes them, one after another.
+    RunLock outputs(const std::string& dir) const { return output_lock(dir, "outputs"); }
     /// After them: the journal's check on stderr for a shard or a merge; a merge refuses an unclean journal.
     void finish(RunCache& cache, const std::string& journal) const {
         if (shard.empty() && !merge) return;

@@ -59,6 +59,7 @@ void add_sensitivity_command(CLI::App& app) {
         if (const std::string root = std::string(SOILDEM_SOURCE_DIR) + "/"; name.rfind(root, 0) == 0) name = name.substr(root.size());
         const SensitivityStudy st = run_sensitivity(scenario, name, models, o->s, cache);
         o->journal_options.finish(cache, journal);
+        const RunLock writing = o->journal_options.outputs(o->out);
         write_sensitivity(o->out, st, cells, table6);
         if (o->json) {
             json j = to_json(st);

@@ -18,12 +18,20 @@ namespace {
 struct SweepOptions {
     std::string combos = "all", config, out = "sweep", shard = "0/1";
     int seeds = 5, jobs = 2;
-    bool resume = false, json = false, quiet = false;
+    bool resume = false, json = false, quiet = false, merge = false;
 };
 
 void run(const SweepOptions& o) {
     ReposeConfig base;
     if (!o.config.empty()) base = load_config(o.config);
+    if (o.merge) {  // the shards' folder, checked; no run made
+        validate(base);
+        const SweepCheck check = check_sweep(base, plan_sweep(parse_combination_list(o.combos), o.seeds), o.out);
+        std::fprintf(stderr, "%s: %s\n", o.out.c_str(), check.line().c_str());
+        if (!check.clean()) throw std::runtime_error("merge refused: " + check.line());
+        if (o.json) print_json({{"planned", check.planned}, {"present", check.present}, {"out", o.out}});
+        return;
+    }
     const std::vector<SweepRun> plan = plan_sweep(parse_combination_list(o.combos), o.seeds, parse_shard(o.shard));
     const bool tty = isatty(fileno(stderr));
     auto bar = [&](const SweepProgress& p) {
@@ -69,6 +77,8 @@ void add_sweep_command(CLI::App& app) {
     cmd->add_flag("--resume", o->resume, "skip runs already finished with the same parameters");
     cmd->add_option("--shard", o->shard, "I/N: run every N-th run starting at I (0-based), for job arrays")->capture_default_str();
     cmd->add_option("--jobs", o->jobs, "runs at a time (one thread each)")->capture_default_str();
+    cmd->add_flag("--merge", o->merge, "make no run: check that the folder the shards filled holds every planned run with "
+                  "the plan's parameters and nothing else (then `soildem report --sweep OUT`)");
     cmd->add_flag("--json", o->json, "print the summary as JSON only");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
     cmd->callback([o] { run(*o); });

@@ -122,7 +122,7 @@ void RunCache::share(Shard shard) {
     if (file_.empty()) throw InvalidParameter("--shard needs a run journal: the shards share it");
     shared_ = true;
     shard_ = shard;
-    std::filesystem::create_directories(file_ + ".locks");
+    std::filesystem::create_directories(std::filesystem::path(lock_path("")).parent_path());
 }
 
 void RunCache::refresh() {
@@ -134,8 +134,9 @@ std::string RunCache::lock_path(const std::string& key) const {
     std::uint64_t h = 1469598103934665603ull;  // FNV-1a: the same name in every process, whatever its build
     for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
     char name[32];
-    std::snprintf(name, sizeof name, "%016llx.lock", static_cast<unsigned long long>(h));
-    return file_ + ".locks/" + name;
+    std::snprintf(name, sizeof name, ".%016llx.lock", static_cast<unsigned long long>(h));
+    const std::filesystem::path journal(file_);
+    return (journal.parent_path() / ".locks" / (journal.filename().string() + name)).string();
 }
 
 std::size_t RunCache::duplicate_lines() {
@@ -281,6 +282,12 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
     return angle;
 }
 
+RunLock output_lock(const std::string& dir, const std::string& name) {
+    const std::filesystem::path locks = std::filesystem::path(dir.empty() ? "." : dir) / ".locks";
+    std::filesystem::create_directories(locks);
+    return RunLock((locks / (name + ".lock")).string(), true);
+}
+
 JournalCheck check_journal(RunCache& cache) {
     JournalCheck c;
     c.duplicate_lines = cache.duplicate_lines();
@@ -297,6 +304,7 @@ std::string JournalCheck::line(const std::string& file) const {
 }
 
 MadeBy record_made_by(const std::string& file, double wall, std::size_t made, std::size_t reused) {
+    const RunLock writing = output_lock(std::filesystem::path(file).parent_path().string(), std::filesystem::path(file).filename().string());
     MadeBy before;
     if (std::ifstream in(file); in) {
         const auto j = nlohmann::json::parse(in, nullptr, false);

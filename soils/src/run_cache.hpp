@@ -3,6 +3,7 @@
 #pragma once
 
 #include "repose/config.hpp"
+#include "run_lock.hpp"
 
 #include <cmath>
 #include <functional>
@@ -41,7 +42,7 @@ struct RunCost {
 ///
 /// Shared (share()): several processes with the same plan work on one journal, each with its own shard (a job
 /// array). simulate() then makes the shard's own runs first and afterwards every other run nobody is making,
-/// each under a lock of its own (FILE.locks/, run_lock.hpp), re-reading the journal before it starts one, and
+/// each under a lock of its own (.locks/ beside the journal, run_lock.hpp), re-reading the journal before it starts one, and
 /// waits for the runs that others hold; so a run is made once between them, a killed shard's runs are taken
 /// over, and every shard ends with every run (a command built of phases, each planned from the previous one's
 /// results, needs no barrier between its shards).
@@ -55,7 +56,7 @@ public:
     const Shard& shard() const { return shard_; }
     /// Reads the lines other processes appended since the last read.
     void refresh();
-    /// The lock file of the run with this key (shared journals).
+    /// The lock file of the run with this key (shared journals): .locks/JOURNAL'S NAME.HASH.lock beside it.
     std::string lock_path(const std::string& key) const;
     /// Journal lines that repeat a key already in the journal: runs made twice (0 when every maker held its lock).
     std::size_t duplicate_lines();
@@ -115,6 +116,10 @@ struct JournalCheck {
     std::string line(const std::string& file) const;  ///< one line for stderr
 };
 JournalCheck check_journal(RunCache&);
+
+/// Held while one process writes outputs that others sharing its folder write too (the shards of a command
+/// all write its outputs, through the same temporary names): DIR/.locks/NAME.lock, waited for.
+RunLock output_lock(const std::string& dir, const std::string& name);
 
 /// The wall time and runs of the calls that made a journal's runs, kept in FILE (JSON) beside the outputs: a call
 /// that made every run it needed starts the record afresh, one that reused some and made others adds to it (a

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -170,6 +171,34 @@ SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& pl
     std::sort(busy.begin(), busy.end());
     run_jobs(busy.size(), jobs, [&](std::size_t t) { attempt(busy[t], true); });
     return outcome;
+}
+
+SweepCheck check_sweep(const ReposeConfig& base, const std::vector<SweepRun>& plan, const std::string& out_dir) {
+    SweepCheck c;
+    c.planned = plan.size();
+    const fs::path runs = fs::path(out_dir) / "runs";
+    std::set<std::string> stems;
+    for (const SweepRun& run : plan) {
+        stems.insert(run.stem);
+        nlohmann::json found;
+        const fs::path file = runs / (run.stem + ".json");
+        if (finished(file, config_for(base, run), found)) ++c.present;
+        else if (fs::exists(file)) c.other_parameters.push_back(run.stem);
+        else c.missing.push_back(run.stem);
+    }
+    if (fs::exists(runs))
+        for (const auto& e : fs::directory_iterator(runs))
+            if (e.path().extension() == ".json" && !stems.count(e.path().stem().string())) c.not_planned.push_back(e.path().stem().string());
+    std::sort(c.not_planned.begin(), c.not_planned.end());
+    return c;
+}
+
+std::string SweepCheck::line() const {
+    const auto part = [](const std::vector<std::string>& v, const char* what) {
+        return std::to_string(v.size()) + " " + what + (v.empty() ? "" : " (" + v.front() + (v.size() > 1 ? ", ..." : "") + ")");
+    };
+    return std::to_string(present) + " of " + std::to_string(planned) + " planned runs present; " + part(missing, "missing") + ", " +
+           part(other_parameters, "with other parameters") + ", " + part(not_planned, "not of this plan");
 }
 
 std::vector<nlohmann::json> read_sweep(const std::string& out_dir) {

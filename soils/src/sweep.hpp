@@ -47,6 +47,16 @@ struct SweepOutcome {
 SweepOutcome run_sweep(const ReposeConfig& base, const std::vector<SweepRun>& plan, const std::string& out_dir,
                        bool resume, int jobs, const std::function<void(const SweepProgress&)>& progress = {});
 
+/// The merge's check of a sweep folder that shards filled: every planned run present with the plan's
+/// parameters, and nothing else in OUT/runs.
+struct SweepCheck {
+    std::size_t planned = 0, present = 0;
+    std::vector<std::string> missing, other_parameters, not_planned;  ///< stems
+    bool clean() const { return missing.empty() && other_parameters.empty() && not_planned.empty(); }
+    std::string line() const;  ///< one line naming the counts and the first stem of each kind
+};
+SweepCheck check_sweep(const ReposeConfig& base, const std::vector<SweepRun>& plan, const std::string& out_dir);
+
 /// Every run summary found in OUT/runs (for the report; merges shards).
 std::vector<nlohmann::json> read_sweep(const std::string& out_dir);
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Shards of one run journal, started at once by GNU parallel as a job array would start them: calibrate (3 shards)
-# and sensitivity (2 shards) on the tiny case must write what one process writes (but for wall times and run
-# counts), make every run exactly once between them (the journal's keys equal the single run's, none twice), and
-# a merge (--merge) must make nothing, pass on the shards' journal and refuse a plan the journal does not hold.
+# Shards started at once as a job array would start them: calibrate (3 shards) and sensitivity (2) on one run
+# journal, sweep (2) on one folder, all on the tiny case, must write what one process writes (but for wall times
+# and run counts) and make every run exactly once between them (the journal's keys equal the single run's, none
+# twice); a merge (--merge) must make nothing, pass on the shards' output and refuse a plan it does not hold.
 #   test_shards.sh PATH/TO/soildem                      (ctest: the shards started by GNU parallel)
 #   SHARDS_VIA=slurm test_shards.sh PATH/TO/soildem     (a SLURM job array and its merge job, scripts/cluster/)
 set -euo pipefail
@@ -20,7 +20,9 @@ launch() {  # launch N ARGS...: N shards of `soildem ARGS` at once (one run at a
   local n="$1"
   shift
   case "$via" in
-    parallel) parallel --halt now,fail=1 -j"$n" "$soildem" "$@" --jobs 1 --shard {}/"$n" ::: $(seq 0 $((n - 1))) >/dev/null 2>&1 ;;
+    parallel)
+      parallel --halt now,fail=1 -j"$n" "$soildem" "$@" --jobs 1 --shard {}/"$n" ::: $(seq 0 $((n - 1))) >"$work/shards.log" 2>&1 ||
+        fail "a shard failed: $(grep -v 'runs, \|new runs' "$work/shards.log" | head -5)" ;;
     slurm) WAIT=1 "$cluster/submit.sh" "$n" "$soildem" "$@" >/dev/null ;;  # the array, then its merge job
     *) fail "SHARDS_VIA must be parallel or slurm, got '$via'" ;;
   esac
@@ -57,4 +59,16 @@ sensitivity=(sensitivity --config "$work/tiny.json" --combos 1.2.2 --trajectorie
 launch 2 "${sensitivity[@]}" --out "$work/sen2"
 same_keys_once "$work/sen1/sensitivity_runs.jsonl" "$work/sen2/sensitivity_runs.jsonl"
 cmp -s "$work/sen1/sensitivity.csv" "$work/sen2/sensitivity.csv" || fail "sharded sensitivity.csv differs"
-echo "shards ($via): calibrate 3 shards and sensitivity 2 shards equal to one process, every run made once, merge checked"
+sweep=(sweep --config "$work/tiny.json" --combos 1.2.2,3.2.3 --seeds 2 --quiet)
+"$soildem" "${sweep[@]}" --out "$work/sw1" --jobs 1 >/dev/null 2>&1
+launch 2 "${sweep[@]}" --out "$work/sw2"
+angles() { python3 -c 'import json,sys,glob; [print(f.split("/")[-1], json.load(open(f))["results"]["angle_height_deg"]) for f in sorted(glob.glob(sys.argv[1] + "/runs/*.json"))]' "$1"; }
+diff <(angles "$work/sw1") <(angles "$work/sw2") >/dev/null || fail "sharded sweep's angles differ"
+"$soildem" "${sweep[@]}" --out "$work/sw2" --merge 2>"$work/merge.err" || fail "the sweep's merge refused: $(cat "$work/merge.err")"
+grep -q "4 of 4 planned runs present; 0 missing, 0 with other parameters, 0 not of this plan" "$work/merge.err" || fail "sweep merge: $(cat "$work/merge.err")"
+if "$soildem" sweep --config "$work/tiny.json" --combos 1.2.2 --seeds 3 --out "$work/sw2" --merge 2>"$work/merge.err"; then
+  fail "the sweep's merge accepted a folder missing a run"
+fi
+grep -q "1 missing (1.2.2_LSD-coulomb-linear_seed3), 0 with other parameters, 2 not of this plan" "$work/merge.err" || fail "sweep merge: $(cat "$work/merge.err")"
+
+echo "shards ($via): calibrate 3 shards, sensitivity 2 and sweep 2 equal to one process, every run made once, merge checked"
