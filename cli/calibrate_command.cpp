@@ -61,7 +61,7 @@ void add_calibrate_command(CLI::App& app) {
         o->journal_options.finish(cache, journal);
         const RunLock writing = o->journal_options.outputs(o->out);
         write_calibration(o->out, curves, cells, o->config.empty() ? "(defaults)" : o->config, wall, cache.made(), cache.reused(),
-                          {}, confirmed);
+                          confirmed);
         if (o->json) print_json(calibration_json(curves, cells));
     });
 }

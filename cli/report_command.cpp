@@ -282,7 +282,6 @@ void add_report_command(CLI::App& app) {
         };
         std::map<std::string, ScenarioSummary> summary;
         std::map<std::string, std::vector<CellRecommendation>> recommended;  // per scenario, for the top-level file
-        SeedSpread spread;  // scenario B's seeds' sd per combination: the calibration's precision
         for (const std::string scenario : {"table3_only", "table3_with_choices"}) {
             const std::string config = std::string(SOILDEM_SOURCE_DIR) + "/soils/scenarios/" + scenario + ".json";
             const std::string sweep_dir = r->out + "/" + scenario + "/sweep";
@@ -332,9 +331,6 @@ void add_report_command(CLI::App& app) {
                         }
                     }
             recommended[scenario] = recommend(angles, read_measured(o.measured));
-            if (scenario == "table3_with_choices")
-                for (const auto& c : angles)
-                    if (c.height.n > 1 && c.all_heaps()) spread[c.id] = c.height.stddev;
             sm.rms = std::sqrt(ss / std::max(n, 1));
             sm.n = n;
             sm.worst = worst;
@@ -383,7 +379,7 @@ void add_report_command(CLI::App& app) {
             const auto confirmed = confirm_calibration(scenario_b, curves, cells, 3, r->jobs, journal);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_calibration(r->out + "/" + scenario, curves, cells, "soils/scenarios/" + scenario + ".json", wall,
-                              journal.made(), journal.reused(), spread, confirmed);
+                              journal.made(), journal.reused(), confirmed);
         }
         if (r->sensitivity) {  // the open choices over their plausible ranges, scenario B (before the ledger reads it)
             std::fprintf(stderr, "[sensitivity] Morris study of the open choices ...\n");

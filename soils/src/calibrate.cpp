@@ -285,7 +285,7 @@ void write_calibration_figure(const std::string& dir, const std::vector<Calibrat
 
 void write_calibration(const std::string& dir, const std::vector<CalibrationCurve>& curves,
                        const std::vector<MeasuredCell>& cells, const std::string& scenario, double wall_now, std::size_t made,
-                       std::size_t reused, const SeedSpread& spread, const std::vector<Confirmation>& confirmed) {
+                       std::size_t reused, const std::vector<Confirmation>& confirmed) {
     std::filesystem::create_directories(dir);
     const double wall = record_made_by(dir + "/calibration.json", wall_now, made, reused).wall_s;
     std::ostringstream md, csv;
@@ -353,12 +353,6 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
         }
         md << " |\n";
     }
-    std::string spread_text;  // the seeds' sds the spread map holds, "" without one
-    if (!spread.empty()) {
-        double lo = INFINITY, hi = 0;
-        for (const auto& [id, s] : spread) lo = std::min(lo, s), hi = std::max(hi, s);
-        spread_text = " (" + with_precision(lo, NAN) + "–" + with_precision(hi, NAN) + "° in this scenario's sweep)";
-    }
     int refined = 0;
     for (const auto& c : curves) refined += c.refined;
     if (refined)
@@ -370,17 +364,13 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
            << "monotone envelope the calibration uses reads the others as the seeds' scatter.\n";
     else
         md << "\n↓: a heap below an earlier heap of its curve (" << non_monotone << " points): the curve is not monotone there; "
-           << "one seed per point, so a drop within about twice the seeds' sd" << spread_text << " is their scatter, "
-           << "and the monotone envelope the calibration uses is an assumption, not a measurement.\n";
+           << "one seed per point, so a drop may be the seeds' scatter, and the monotone envelope the calibration uses is an "
+           << "assumption, not a measurement.\n";
     md << "\n## Value matching each measured cell\n\n"
        << (seeds > 1 ? "v ± δ: δ = se / slope, se = s / √" + std::to_string(seeds) + " the curve's standard error (s the pooled "
                          "seeds' sd of the two grid points around the value) and the slope the curve's where it meets the cell's mean. "
                          "Each value is printed to δ's first digit, and (flat) marks a value on a flat stretch of the envelope.\n\n"
-           : spread.empty() ? std::string("Values to two significant figures (no seeds' spread given).\n\n")
-                            : std::string("v ± δ: δ = s / slope, s the combination's seeds' sd at the scenario's values (its sweep) "
-                            "and the slope the curve's where it meets the cell's mean: the spread one seed per grid point leaves in "
-                            "the value. Each value is printed to δ's first digit; a combination without a spread (its seeds made "
-                            "columns) to two significant figures, and (flat) marks a value on a flat stretch of the envelope.\n\n"))
+                     : std::string("Values to two significant figures (one seed per point: no standard error).\n\n"))
        << "| id |";
     for (const auto& cell : cells) md << " " << cell.soil << " " << cell.moisture_band << " |";
     md << " cells reached |\n|---|";
@@ -394,8 +384,7 @@ void write_calibration(const std::string& dir, const std::vector<CalibrationCurv
         int reached = 0;
         for (const auto& cell : cells) {
             const CalibrationEntry e = calibrate(c, cell.angle_mean_deg);
-            const auto s = spread.find(c.id);
-            const double se = std::isfinite(e.se_deg) ? e.se_deg : s != spread.end() ? s->second : NAN;  // the curve's own first
+            const double se = e.se_deg;
             const double delta = std::isfinite(se) && e.slope > 0 ? se / e.slope : std::isfinite(se) ? INFINITY : NAN;
             md << " " << (!e.reachable ? std::string("–") : std::isinf(delta) ? with_precision(e.value, NAN) + " (flat)"
                                                                              : with_precision(e.value, delta)) << " |";

@@ -14,7 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -83,23 +82,19 @@ struct Confirmation {
 std::vector<Confirmation> confirm_calibration(const ReposeConfig& base, const std::vector<CalibrationCurve>&,
                                               const std::vector<MeasuredCell>&, int seeds, int jobs, RunCache& cache);
 
-/// The seeds' sd of each combination's angle at the scenario's values [deg], by id: the scatter a calibrated
-/// value inherits when its curve has one seed per point (no sds). Empty: such values are given to two
-/// significant figures.
-using SeedSpread = std::map<std::string, double>;
 
 /// Table 3's "surface energy" [J/m^2], read as JKR's work of adhesion: the value the headline compares with.
 constexpr double kTable3SurfaceEnergy = 9.5;
 
 /// calibration.md, calibration.csv, calibration_points.csv and figures/calibration.png into `dir`. A calibrated value is given as v ± se / slope (se the curve's
-/// standard error there, CalibrationEntry::se_deg, or with one seed per point the SeedSpread's sd; the slope the
-/// curve's there), to the digits that spread supports; a heap below an earlier heap of its curve is marked ↓ (not
+/// standard error there, CalibrationEntry::se_deg; the slope the curve's there; with one seed per point, two
+/// significant figures), to the digits that spread supports; a heap below an earlier heap of its curve is marked ↓ (not
 /// monotone) and counted as beyond the seeds' scatter when the drop exceeds twice its standard error; the headline messages are computed from the map; the confirmation runs, if
 /// given, in a section of their own. The wall time printed is that of the calls that made the runs
 /// (record_made_by, DIR/calibration.json).
 void write_calibration(const std::string& dir, const std::vector<CalibrationCurve>&, const std::vector<MeasuredCell>&,
                        const std::string& scenario, double wall_time_s, std::size_t runs_made = 1, std::size_t runs_reused = 0,
-                       const SeedSpread& spread = {}, const std::vector<Confirmation>& confirmed = {});
+                       const std::vector<Confirmation>& confirmed = {});
 
 /// The map as JSON (`soildem calibrate --json`): per curve its points (values, seeds' mean and sd, states, heaps)
 /// and per measured cell the calibrated value, the slope there and the curve's standard error.

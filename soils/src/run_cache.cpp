@@ -174,7 +174,7 @@ void RunCache::store(const std::string& key, double angle, const std::string& st
     angle_[key] = {angle, state, cost, true};
     ++made_;
     if (file_.empty()) return;
-    own_lines_.insert(key);
+    if (shared_) own_lines_.insert(key);  // read back by refresh(), which only a shared journal does
     nlohmann::json line{{"key", key}, {"angle_deg", angle}, {"heap_state", state}};
     if (std::isfinite(cost.particle_steps)) line["particle_steps"] = cost.particle_steps;
     if (std::isfinite(cost.wall_s)) line["wall_s"] = cost.wall_s;
@@ -189,16 +189,19 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
     std::vector<std::string> key(configs.size());
     std::vector<RunCost> cost(configs.size());
     std::vector<std::size_t> todo;
+    // run i's result from the cache, if it has one; a run journalled as unstable is not a result for a caller that
+    // wants the failure raised: made again
+    const auto reuse = [&](std::size_t i) {
+        if (!cache.find(key[i], angle[i], state[i]) || !(unstable_is_nan || std::isfinite(angle[i]))) return false;
+        cost[i] = cache.cost(key[i]);
+        cache.count_reuse();
+        return true;
+    };
     std::map<std::string, std::size_t> first;  // identical configurations in one batch run once
     std::vector<std::pair<std::size_t, std::size_t>> copies;
     for (std::size_t i = 0; i < configs.size(); ++i) {
         key[i] = to_json(configs[i]).dump();
-        // a run journalled as unstable is not a result for a caller that wants the failure raised: make it again
-        if (cache.find(key[i], angle[i], state[i]) && (unstable_is_nan || std::isfinite(angle[i]))) {
-            cost[i] = cache.cost(key[i]);
-            cache.count_reuse();
-            continue;
-        }
+        if (reuse(i)) continue;
         const auto [it, fresh] = first.emplace(key[i], i);
         if (fresh) todo.push_back(i);
         else copies.emplace_back(i, it->second);
@@ -244,21 +247,14 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
         // this shard's runs first, then the others' from a place of its own (shards spread over what is left);
         // each under its lock, made only if the journal still lacks it once the lock is held
         const Shard sh = cache.shard();
-        std::stable_partition(todo.begin(), todo.end(), [&](std::size_t i) { return static_cast<int>(i % sh.count) == sh.index; });
-        const auto theirs = static_cast<std::ptrdiff_t>(std::count_if(todo.begin(), todo.end(), [&](std::size_t i) {
-            return static_cast<int>(i % sh.count) == sh.index; }));
-        if (const std::ptrdiff_t rest = static_cast<std::ptrdiff_t>(todo.size()) - theirs; rest > 0)
-            std::rotate(todo.begin() + theirs, todo.begin() + theirs + (rest * sh.index) / sh.count, todo.end());
+        const auto others = std::stable_partition(todo.begin(), todo.end(), [&](std::size_t i) {
+            return static_cast<int>(i % sh.count) == sh.index; });
+        std::rotate(others, others + (todo.end() - others) * sh.index / sh.count, todo.end());
         const auto attempt = [&](std::size_t i, bool wait) {
             const RunLock held(cache.lock_path(key[i]), wait);
             if (!held.held()) return false;
             cache.refresh();
-            if (cache.find(key[i], angle[i], state[i]) && (unstable_is_nan || std::isfinite(angle[i]))) {
-                cost[i] = cache.cost(key[i]);
-                cache.count_reuse();
-            } else {
-                make(i);
-            }
+            if (!reuse(i)) make(i);
             return true;
         };
         std::vector<std::size_t> held_elsewhere;

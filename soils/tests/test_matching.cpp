@@ -61,9 +61,9 @@ BOOST_AUTO_TEST_CASE(calibration_by_hand) {
     BOOST_TEST(calibrate(c, 12).slope == 4.0, boost::test_tools::tolerance(1e-12));  // (14 - 10) / (1 - 0)
 }
 
-// The map's files: a value as v ± s / slope to the spread's first digit (s = 1 deg, slope 4 deg per unit: 0.25 ->
-// "3.0 ± 0.3" at 18 deg), the non-monotone point marked, and the wall time of the call that made the runs kept
-// when a later call made none.
+// The map's files: a value as v ± se / slope to the spread's first digit (four seeds of sd 2 deg: se = 1 deg, slope
+// 4 deg per unit: 0.25 -> "3.0 ± 0.3" at 18 deg), the non-monotone point marked, and the wall time of the call that
+// made the runs kept when a later call made none.
 BOOST_AUTO_TEST_CASE(calibration_map_precision_monotony_and_provenance) {
     CalibrationCurve c{"x", "x", "force_fraction", {0, 1, 2, 4}, {10, 14, 13, 22}, {}};
     MeasuredCell cell;
@@ -74,16 +74,19 @@ BOOST_AUTO_TEST_CASE(calibration_map_precision_monotony_and_provenance) {
         std::ifstream in(dir / "calibration.md");
         return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     };
-    write_calibration(dir.string(), {c}, {cell}, "hand", 100, 4, 0, {{"x", 1.0}});
+    CalibrationCurve seeded = c;
+    seeded.sds = {2, 2, 2, 2};
+    seeded.seeds = 4;
+    write_calibration(dir.string(), {seeded}, {cell}, "hand", 100, 16, 0);
     std::string md = read();
     BOOST_TEST(md.find("| 3.0 ± 0.3 |") != std::string::npos);
-    BOOST_TEST(md.find("2 → 13.0 ↓") != std::string::npos);
+    BOOST_TEST(md.find("2 → 13.0 ± 2.0 ↓") != std::string::npos);
     BOOST_TEST(md.find("4 → 22.0 ↓") == std::string::npos);
     BOOST_TEST(md.find("wall time 100 s") != std::string::npos);
-    write_calibration(dir.string(), {c}, {cell}, "hand", 1, 0, 4, {});  // a call that found every run in the journal
+    write_calibration(dir.string(), {c}, {cell}, "hand", 1, 0, 4);  // a call that found every run in the journal
     md = read();
     BOOST_TEST(md.find("wall time 100 s") != std::string::npos);
-    BOOST_TEST(md.find("| 3.0 |") != std::string::npos);  // no spread: two significant figures
+    BOOST_TEST(md.find("| 3.0 |") != std::string::npos);  // one seed per point: two significant figures
     std::filesystem::remove_all(dir);
 }
 
@@ -105,7 +108,7 @@ BOOST_AUTO_TEST_CASE(calibration_with_seeds_per_point) {
     cell.soil = "s", cell.moisture_band = "1-2", cell.angle_min_deg = 17, cell.angle_max_deg = 19, cell.angle_mean_deg = 18;
     const auto dir = std::filesystem::temp_directory_path() / ("soildem_calseeds_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
-    write_calibration(dir.string(), {c}, {cell}, "hand", 100, 20, 0, {{"x", 9.0}});  // the curve's own se, not the sweep's 9
+    write_calibration(dir.string(), {c}, {cell}, "hand", 100, 20, 0);
     std::ifstream in(dir / "calibration.md");
     const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     BOOST_TEST(md.find("| 3.0 ± 0.3 |") != std::string::npos);
