@@ -20,5 +20,6 @@ void add_report_command(CLI::App&);       ///< `soildem report`, `soildem reprod
 void add_compare_command(CLI::App&);      ///< `soildem compare OLD NEW` (cli/compare_command.cpp)
 void add_diagnose_command(CLI::App&);     ///< `soildem diagnose` and `soildem synthesize` (cli/diagnose_command.cpp)
 void add_sensitivity_command(CLI::App&);  ///< `soildem sensitivity` (cli/sensitivity_command.cpp)
+void add_export_command(CLI::App&);       ///< `soildem export collision|repose|table` (cli/export_command.cpp): LAMMPS decks
 
 }  // namespace soildem::cli

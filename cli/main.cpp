@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     soildem::cli::add_compare_command(app);
     soildem::cli::add_diagnose_command(app);
     soildem::cli::add_sensitivity_command(app);
+    soildem::cli::add_export_command(app);
 #endif
     return soildem::cli::run_guarded(app, argc, argv);
 }

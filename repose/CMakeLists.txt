@@ -15,6 +15,8 @@ add_library(soildem_repose
   repose.cpp
   time_step.cpp
   output.cpp
+  lammps_mapping.cpp
+  lammps_decks.cpp
   ${protocol_parts})
 target_compile_definitions(soildem_repose PRIVATE SOILDEM_PROTOCOL_PARTS=${SOILDEM_PROTOCOL_PARTS})
 # For profiling and benchmark builds only: compile the protocol of these models alone (a minute instead of

@@ -240,7 +240,7 @@ void write_repose_hdf5(const std::string& path, const ReposeConfig& cfg, const R
     write_file_atomically(x.string(), xdmf(out.filename().string(), r.position.size()));
 }
 
-ParticleSnapshot read_particles_hdf5(const std::string& path) {
+ParticleSnapshot read_particles_hdf5(const std::string& path, const std::string& group) {
     H5 file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
     check(file.id, "open '" + path + "'");
     auto read = [&](const char* name, std::size_t cols) {
@@ -254,9 +254,9 @@ ParticleSnapshot read_particles_hdf5(const std::string& path) {
             throw std::runtime_error(std::string("HDF5: cannot read ") + name + " in '" + path + "'");
         return v;
     };
-    const std::vector<double> x = read("/particles/position", 3);
+    const std::vector<double> x = read(("/" + group + "/position").c_str(), 3);
     ParticleSnapshot snap;
-    snap.radius = read("/particles/radius", 1);
+    snap.radius = read(("/" + group + "/radius").c_str(), 1);
     for (std::size_t i = 0; i + 2 < x.size(); i += 3) snap.position.emplace_back(x[i], x[i + 1], x[i + 2]);
     if (snap.position.size() != snap.radius.size()) throw std::runtime_error("'" + path + "': positions and radii differ in number");
     return snap;

@@ -19,13 +19,14 @@ nlohmann::json result_json(const ReposeResult&);
 /// Writes FILE.h5 and FILE.xdmf (same stem).
 void write_repose_hdf5(const std::string& path, const ReposeConfig&, const ReposeResult&);
 
-/// The final particle positions and radii of a result file written by write_repose_hdf5 (for pictures).
+/// The particle positions and radii of a result file written by write_repose_hdf5: group "particles" (the final
+/// state, for pictures) or "fill" (the settled fill before the lift, for `soildem export repose --packing`).
 /// Throws std::runtime_error naming the file when it cannot be read.
 struct ParticleSnapshot {
     std::vector<Vec3> position;
     std::vector<double> radius;
 };
-ParticleSnapshot read_particles_hdf5(const std::string& path);
+ParticleSnapshot read_particles_hdf5(const std::string& path, const std::string& group = "particles");
 
 /// Gnuplot PNG: particles projected on the x-z plane, the flank fit lines, both angles in the title.
 /// Returns false (and leaves no file) when gnuplot is not available.
