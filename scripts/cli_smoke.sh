@@ -104,5 +104,18 @@ if "$soildem" sensitivity --help >/dev/null 2>&1; then
   check "a refused calibration writes nothing" test ! -e "$tmp/cal"
 fi
 
+if "$soildem" export --help >/dev/null 2>&1; then
+  check "export table: every law, 18 rows" bash -c "'$soildem' export table | tail -n +3 | grep -c '^| [a-z]* | ' | grep -qx 18"
+  check "export refuses HLS with the rule" refused "HLS (Walton-Braun) has no LAMMPS 29Sep2021 equivalent" export collision --engine lammps --out "$tmp/deck" --normal HLS
+  check "export refuses rolling A" refused "rolling A (constant moment) has no pair granular counterpart" export collision --engine lammps --out "$tmp/deck" --rolling A
+  check "export refuses the parallel bond" refused "bond cohesion has no pair granular equivalent" export collision --engine lammps --out "$tmp/deck" --combo HSD-linear-bond
+  check "export asks for --approximate" refused "pass --approximate to write it" export collision --engine lammps --out "$tmp/deck" --tangential mindlin
+  check "export refuses an unknown engine" refused "engine" export collision --engine abaqus --out "$tmp/deck"
+  check "a refused export writes nothing" test ! -e "$tmp/deck"
+  check "export collision writes the deck" "$soildem" export collision --engine lammps --out "$tmp/deck" --tangential none --json
+  cp "$tmp/out" "$tmp/export.json"
+  check "the deck is exact for HSD-none-none" bash -c "grep -q '\"exact\": true' '$tmp/export.json' && grep -q 'hertz/material .* limit_damping' '$tmp/deck/in.lammps' && test -s '$tmp/deck/export.json'"
+fi
+
 echo "cli_smoke: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages soildem needs (when missing), then configures and builds Release into build/.
-#   scripts/setup.sh            (environment: BUILD_DIR=build, JOBS=nproc, BUILD_TYPE=Release)
+#   scripts/setup.sh            (environment: BUILD_DIR=build, JOBS=nproc, BUILD_TYPE=Release, EXTRA_PACKAGES="")
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
@@ -8,7 +8,7 @@ jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 build_type="${BUILD_TYPE:-Release}"
 
 packages=(build-essential cmake libeigen3-dev libgsl-dev libboost-test-dev libhdf5-dev gnuplot-nox
-          libcli11-dev nlohmann-json3-dev libbenchmark-dev parallel)
+          libcli11-dev nlohmann-json3-dev libbenchmark-dev parallel ${EXTRA_PACKAGES:-})
 
 missing=()
 for p in "${packages[@]}"; do

@@ -14,7 +14,9 @@ Repose (--repose SEEDS): `soildem repose` per seed, its settled fill exported (-
 the heap height H as soildem measures it (scripts/bench/peers/heap_height.py). Agreement: |mean H_lammps -
 mean H_soildem| <= 2 sqrt(s1^2/n + s2^2/n) (the seeds' spread), for one rank and for two.
 
-usage: check_lammps.py [--quick] [--repose N] [--model NAME] [--out DIR] [--json] [--soildem BIN]
+usage: check_lammps.py [--quick] [--repose N [--config F.json] [--model NAME]] [--out DIR] [--json] [--soildem BIN]
+  --config  the repose case (default scripts/export/repose_hsd_linear.json, the closest to exact: HSD-linear-none,
+            one friction coefficient); scripts/bench/peers/protocol_soildem.json is HSD-mindlin-none + rolling C
   --quick   the ctest subset: the exact collisions, one approximate, one two-rank run (~15 s)
 exit: 0 agreement, 1 a disagreement, 77 LAMMPS (lmp) absent.
 """
@@ -133,22 +135,27 @@ def check_repose(soildem, out, seeds, model, config):
         folder = os.path.join(out, "repose", f"seed{seed}")
         os.makedirs(folder, exist_ok=True)
         h5 = os.path.join(folder, "soildem.h5")
-        fig = json.loads(run([soildem, "repose", "--config", config, "--combo", model, "--seed", str(seed), "--out", h5,
-                              "--no-png", "--json", "--quiet"]))
-        run([soildem, "export", "repose", "--engine", "lammps", "--config", config, "--combo", model, "--packing", h5,
-             "--out", folder, "--approximate"])
+        combo = ["--combo", model] if model else []
+        fig = json.loads(run([soildem, "repose", "--config", config, "--seed", str(seed), "--out", h5,
+                              "--no-png", "--json", "--quiet"] + combo))
+        run([soildem, "export", "repose", "--engine", "lammps", "--config", config, "--packing", h5,
+             "--out", folder, "--approximate"] + combo)
         meta = json.load(open(os.path.join(folder, "export.json")))
-        row = {"seed": seed, "soildem_H_m": fig["heap_height_m"], "particles": meta["particles"]}
+        model = meta["model"]
+        row = {"seed": seed, "soildem_H_m": fig["heap_height_m"], "particles": meta["particles"],
+               "soildem_particles_on_base": fig["particles_on_base"]}
         for ranks in (1, 2):
             lammps(folder, ranks)
             h = json.loads(run([sys.executable, os.path.join(root, "scripts/bench/peers/heap_height.py"),
                                 os.path.join(folder, "final.dump"), "--base-diameter", str(meta["base_diameter_m"])]))
             row[f"lammps_{ranks}rank_H_m"] = h["heap_height_m"]
+            row[f"lammps_{ranks}rank_particles_on_base"] = h["particles"]
         runs.append(row)
         print(f"  seed {seed}: soildem H {row['soildem_H_m']*1e3:.2f} mm, LAMMPS {row['lammps_1rank_H_m']*1e3:.2f} mm "
               f"(1 rank) {row['lammps_2rank_H_m']*1e3:.2f} mm (2 ranks)", file=sys.stderr)
     n = len(runs)
-    summary = {"model": model, "config": os.path.relpath(config, root), "seeds": n, "runs": runs}
+    summary = {"model": model, "config": os.path.relpath(config, root), "seeds": n, "runs": runs,
+               "differences": meta["differences"]}
     ok = True
     s = [r["soildem_H_m"] for r in runs]
     summary["soildem_H_mean_m"] = statistics.mean(s)
@@ -168,8 +175,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--repose", type=int, default=0, metavar="SEEDS")
-    ap.add_argument("--model", default="HSD-mindlin-none+rolling-C")
-    ap.add_argument("--config", default=os.path.join(root, "scripts/bench/peers/protocol_soildem.json"))
+    ap.add_argument("--model", default=None, help="the combination (default: the --config file's)")
+    ap.add_argument("--config", default=os.path.join(here, "repose_hsd_linear.json"))
     ap.add_argument("--out", default=os.path.join(root, "scripts/export/results"))
     ap.add_argument("--soildem", default=os.path.join(root, "build/soildem"))
     ap.add_argument("--json", action="store_true")
