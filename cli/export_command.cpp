@@ -1,5 +1,6 @@
-// `soildem export`: a soildem case as a LAMMPS input deck (repose/lammps_export.hpp), law by law.
-//   export collision --engine lammps --out DIR [collide's flags]   the two-body collision `collide` runs
+// `soildem export`: a soildem case as a LAMMPS or LIGGGHTS input deck (repose/lammps_export.hpp,
+// repose/liggghts_export.hpp), law by law.
+//   export collision --engine lammps|liggghts --out DIR [collide's flags]   the two-body collision `collide` runs
 //   export repose --engine lammps --out DIR [--config F] [--combo C] [--seed S] [--packing RUN.h5]
 //   export table [--json]                                          what maps, how, and what is refused
 // A deck whose laws map only approximately is written with --approximate alone; its differences are printed.
@@ -9,6 +10,7 @@
 #include "common.hpp"
 
 #include "repose/lammps_export.hpp"
+#include "repose/liggghts_export.hpp"
 #include "repose/repose.hpp"
 
 #include <filesystem>
@@ -26,32 +28,36 @@ struct ExportOptions {
 };
 
 CLI::App* add_common(CLI::App* cmd, ExportOptions& o) {
-    cmd->add_option("--engine", o.engine, "the engine to write for")->check(CLI::IsMember({"lammps"}))->capture_default_str();
-    cmd->add_option("--out", o.out, "the folder to write in.lammps (and packing.data) and export.json to")->required();
+    cmd->add_option("--engine", o.engine, "the engine to write for: lammps (29Sep2021) or liggghts (3.8.0)")
+        ->check(CLI::IsMember({"lammps", "liggghts"}))->capture_default_str();
+    cmd->add_option("--out", o.out, "the folder to write in.lammps or in.liggghts (and packing.data, meshes) and export.json to")->required();
     cmd->add_flag("--approximate", o.approximate, "write the deck even where a law maps only approximately (the differences are listed)");
     cmd->add_flag("--json", o.json, "print export.json's content as JSON only");
     return cmd;
 }
 
 /// Writes the deck's files into the folder (each atomically; export.json last, so its presence means complete).
-void write_deck(const ExportOptions& o, LammpsDeck deck, const std::string& data_name) {
+void write_deck(const ExportOptions& o, PeerDeck deck, const std::string& data_name) {
     if (!deck.differences.empty() && !o.approximate) {
         std::string list;
         for (const std::string& d : deck.differences) list += (list.empty() ? "" : "; ") + d;
-        throw ExportRefused("the case maps to LAMMPS only approximately (" + list + "): pass --approximate to write it");
+        throw ExportRefused("the case maps to " + o.engine + " only approximately (" + list + "): pass --approximate to write it");
     }
     std::filesystem::create_directories(o.out);
     const std::filesystem::path dir(o.out);
     if (!data_name.empty()) write_file_atomically((dir / data_name).string(), deck.data);
-    write_file_atomically((dir / "in.lammps").string(), deck.input);
+    for (const auto& [name, text] : deck.files) write_file_atomically((dir / name).string(), text);
+    const std::string input = o.engine == "lammps" ? "in.lammps" : "in.liggghts";
+    write_file_atomically((dir / input).string(), deck.input);
     write_file_atomically((dir / "export.json").string(), deck.meta.dump(2) + "\n");
     if (o.json) {
         print_json(deck.meta);
         return;
     }
-    std::cout << "wrote " << (dir / "in.lammps").string() << (data_name.empty() ? "" : " and " + (dir / data_name).string())
-              << "\nrun: cd " << o.out << " && lmp -in in.lammps   (or mpirun -np 2 lmp -in in.lammps)\n";
-    std::cout << (deck.differences.empty() ? "exact: every law maps to its LAMMPS counterpart\n" : "differs from soildem:\n");
+    const std::string exe = o.engine == "lammps" ? "lmp" : "liggghts";
+    std::cout << "wrote " << (dir / input).string() << (data_name.empty() ? "" : " and " + (dir / data_name).string())
+              << "\nrun: cd " << o.out << " && " << exe << " -in " << input << "   (or mpirun -np 2 " << exe << " -in " << input << ")\n";
+    std::cout << (deck.differences.empty() ? "exact: every law maps to its " + o.engine + " counterpart\n" : "differs from soildem:\n");
     for (const std::string& d : deck.differences) std::cout << "  - " << d << "\n";
 }
 
@@ -67,7 +73,7 @@ void export_collision(const ExportOptions& o, ContactOptions& contact) {
     const TwoBodyResult r = run_two_body(setup);
     CollisionCase k{c.model, c.spec, c.first.material, c.first.radius, c.second ? c.second->radius : 0.0, c.wall,
                     c.v_normal, c.v_tangential, c.spin, r.dt, r.steps + r.steps / 10 + 100};
-    LammpsDeck deck = lammps_collision_deck(k);
+    PeerDeck deck = o.engine == "lammps" ? lammps_collision_deck(k) : liggghts_collision_deck(k);
     deck.meta["soildem"] = {{"contact_time_s", r.contact_time}, {"restitution", r.restitution},
                             {"tangential_restitution", r.tangential_restitution}, {"rebound_spin_rad_s", r.rebound_spin},
                             {"max_overlap_m", r.max_overlap}, {"stuck", r.stuck}};
@@ -108,7 +114,8 @@ void export_repose(const ExportOptions& o, const ReposeExport& e) {
         radius = r.fill_radius;
         dt = r.dt;
     }
-    LammpsDeck deck = lammps_repose_deck(cfg, position, radius, dt, e.presettle);
+    PeerDeck deck = o.engine == "lammps" ? lammps_repose_deck(cfg, position, radius, dt, e.presettle)
+                                         : liggghts_repose_deck(cfg, position, radius, dt, e.presettle);
     deck.meta["packing"] = e.packing.empty() ? "soildem's fill, seed " + std::to_string(cfg.seed) : e.packing;
     write_deck(o, std::move(deck), "packing.data");
 }
@@ -116,7 +123,7 @@ void export_repose(const ExportOptions& o, const ReposeExport& e) {
 }  // namespace
 
 void add_export_command(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("export", "Write a soildem case as an input deck for another engine (LAMMPS), law by law");
+    CLI::App* cmd = app.add_subcommand("export", "Write a soildem case as an input deck for another engine (LAMMPS, LIGGGHTS), law by law");
     cmd->require_subcommand(1);
 
     auto co = std::make_shared<ExportOptions>();
@@ -137,16 +144,17 @@ void add_export_command(CLI::App& app) {
     repose->callback([ro, re] { export_repose(*ro, *re); });
 
     auto tj = std::make_shared<bool>(false);
-    CLI::App* table = cmd->add_subcommand("table", "print what maps to LAMMPS 29Sep2021, how, and what is refused");
+    CLI::App* table = cmd->add_subcommand("table", "print what maps to LAMMPS 29Sep2021 and LIGGGHTS 3.8.0, how, and what is refused");
     table->add_flag("--json", *tj, "as JSON");
     table->callback([tj] {
         if (!*tj) {
-            std::cout << lammps_law_table_markdown();
+            std::cout << peer_law_table_markdown();
             return;
         }
         json rows = json::array();
-        for (const LawMapping& r : lammps_law_table())
-            rows.push_back({{"law", r.law}, {"fidelity", r.fidelity}, {"lammps", r.lammps}});
+        for (const LawMapping& r : peer_law_table())
+            rows.push_back({{"law", r.law}, {"lammps", {{"maps", r.lammps_fidelity}, {"how", r.lammps}}},
+                            {"liggghts", {{"maps", r.liggghts_fidelity}, {"how", r.liggghts}}}});
         print_json(rows);
     });
 }

@@ -17,6 +17,8 @@ add_library(soildem_repose
   output.cpp
   lammps_mapping.cpp
   lammps_decks.cpp
+  liggghts_export.cpp
+  peer_table.cpp
   ${protocol_parts})
 target_compile_definitions(soildem_repose PRIVATE SOILDEM_PROTOCOL_PARTS=${SOILDEM_PROTOCOL_PARTS})
 # For profiling and benchmark builds only: compile the protocol of these models alone (a minute instead of

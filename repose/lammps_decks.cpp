@@ -10,11 +10,7 @@ namespace soildem {
 
 namespace {
 
-std::string num(double x) {
-    std::ostringstream out;
-    out << std::setprecision(17) << x;
-    return out.str();
-}
+std::string num(double x) { return deck_number(x); }
 
 void add_differences(std::vector<std::string>& all, const std::string& who, const GranularCoefficients& c) {
     for (const std::string& d : c.differences) all.push_back(who + ": " + d);
@@ -32,18 +28,11 @@ nlohmann::json coefficients_json(const std::string& words, double e_in) {
     return {{"words", words}, {"tsuji_restitution_input", e_in}};
 }
 
-/// The load on a contact at mid-height of the fill, the weight of the fill_height / (2 d) spheres above it (at
-/// least one): where an overlap-dependent soildem value becomes a LAMMPS constant (rolling C's k_n on HSD,
-/// coulomb's viscous regularisation).
-double reference_load(double radius, double density, double column_height) {
-    const double m = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
-    return m * kGravity * std::max(1.0, column_height / (4 * radius));
-}
 
 }  // namespace
 
-LammpsDeck lammps_collision_deck(const CollisionCase& c) {
-    LammpsDeck deck;
+PeerDeck lammps_collision_deck(const CollisionCase& c) {
+    PeerDeck deck;
     const bool wall = c.radius2 <= 0;
     const double r2 = wall ? c.radius : c.radius2;
     const double m1 = c.particle.density * 4.0 / 3.0 * M_PI * std::pow(c.radius, 3);
@@ -86,16 +75,16 @@ LammpsDeck lammps_collision_deck(const CollisionCase& c) {
        << "thermo          " << std::max<long>(1, c.steps) << "\n"
        << "run             " << c.steps << "\n";
     deck.input = in.str();
-    deck.meta = {{"case", "collision"}, {"engine", "lammps"}, {"model", to_string(c.model)}, {"wall", wall},
+    deck.meta = {{"case", "collision"}, {"engine", "lammps"}, {"model", to_string(c.model)}, {"wall", wall}, {"v_normal_m_s", c.v_normal}, {"v_tangential_m_s", c.v_tangential},
                  {"dt_s", c.dt}, {"steps", c.steps}, {"reference_overlap_m", g.reference_overlap},
                  {"coefficients", coefficients_json(k.words, k.restitution_input)}, {"exact", deck.differences.empty()},
                  {"differences", deck.differences}};
     return deck;
 }
 
-LammpsDeck lammps_repose_deck(const ReposeConfig& cfg, const std::vector<Vec3>& position, const std::vector<double>& radius,
+PeerDeck lammps_repose_deck(const ReposeConfig& cfg, const std::vector<Vec3>& position, const std::vector<double>& radius,
                               double dt, double presettle_time) {
-    LammpsDeck deck;
+    PeerDeck deck;
     if (position.empty() || position.size() != radius.size()) throw ExportRefused("the packing has no particles");
     const double r_min = *std::min_element(radius.begin(), radius.end()), r_max = *std::max_element(radius.begin(), radius.end());
     const bool size_dependent = to_string(cfg.model.normal) == "LSD" || to_string(cfg.model.rolling) == "C" ||

@@ -21,6 +21,7 @@
 #pragma once
 
 #include "config.hpp"
+#include "peer_export.hpp"
 
 #include "contact_laws/material.hpp"
 #include "contact_laws/registry.hpp"
@@ -32,11 +33,6 @@
 #include <vector>
 
 namespace soildem {
-
-/// A case that LAMMPS cannot run as soildem does; the message gives the rule (a refused combination: exit 2).
-struct ExportRefused : IncompatibleModel {
-    using IncompatibleModel::IncompatibleModel;
-};
 
 /// Tsuji's damping polynomial P(e) as LAMMPS 29Sep2021 evaluates it (`damping tsuji`).
 double tsuji_polynomial(double e);
@@ -70,45 +66,15 @@ GranularCoefficients lammps_coefficients(const GranularCase&);
 /// The overlap at which a static contact carries `load` [N] under the normal law (HSD: Hertz; LSD: linear).
 double static_overlap(const GranularCase&, double load);
 
-/// One row per law of the mapping (the README's table and `soildem export table`).
-struct LawMapping {
-    Slot slot;
-    std::string law;       ///< soildem's name
-    std::string fidelity;  ///< "exact", "approximate", "exact if ..." or "none"
-    std::string lammps;    ///< what it becomes, or why it is refused
-};
-const std::vector<LawMapping>& lammps_law_table();
-std::string lammps_law_table_markdown();
-
-/// An exported case: the input deck, its data file (may be empty), what differs, and the figures a comparison
-/// needs (JSON: the model, the coefficients, the time step and run length, soildem's own figures when known).
-struct LammpsDeck {
-    std::string input;
-    std::string data;
-    std::vector<std::string> differences;
-    nlohmann::json meta;
-};
-
-/// The two-body case of verification/two_body (collision_setup: body 2 or a wall ahead along +x): the same
-/// start, velocities and time step, run for `steps`; the deck prints every step to series.txt:
-/// step, body 1's force x and y, both bodies' velocity x and y, body 1's spin z.
-struct CollisionCase {
-    ModelChoice model;
-    InteractionSpec spec;
-    Material particle;
-    double radius = 0, radius2 = 0;  ///< [m]; radius2 = 0: a wall
-    Material wall;
-    double v_normal = 0, v_tangential = 0, spin = 0, dt = 0;
-    long steps = 0;
-};
-LammpsDeck lammps_collision_deck(const CollisionCase&);
+/// The two-body case (CollisionCase) as a LAMMPS deck.
+PeerDeck lammps_collision_deck(const CollisionCase&);
 
 /// The lifted-cylinder test (repose/protocol.hpp) on a packing: the cylinder and base of `config`, its laws
 /// for the three interactions, its time step `dt`; the packing settles `presettle_time` with the cylinder at
 /// rest (it arrives without contact history), the lift at the protocol's speed until the cylinder's bottom
 /// clears the heap by lift_clearance (tested every millisecond) or reaches lift_max_height, then the final
 /// settle for settle_max_time. Writes final.dump (id x y z radius) for the heap's height.
-LammpsDeck lammps_repose_deck(const ReposeConfig& config, const std::vector<Vec3>& position,
+PeerDeck lammps_repose_deck(const ReposeConfig& config, const std::vector<Vec3>& position,
                               const std::vector<double>& radius, double dt, double presettle_time);
 
 }  // namespace soildem

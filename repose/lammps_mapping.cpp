@@ -32,11 +32,7 @@ double tsuji_input_for(double alpha, const std::string& field) {
 
 namespace {
 
-std::string num(double x) {  // a number LAMMPS reads back to the same double
-    std::ostringstream out;
-    out << std::setprecision(17) << x;
-    return out.str();
-}
+std::string num(double x) { return deck_number(x); }
 
 bool is(std::string_view name, std::string_view want) { return name == want; }
 
@@ -166,7 +162,7 @@ GranularCoefficients lammps_coefficients(const GranularCase& c) {
 
     if (is(rolling, "A")) refuse("rolling A (constant moment) has no pair granular counterpart: rolling sds is a spring");
     if (is(rolling, "C") && s.rolling_friction > 0) {
-        const double mu_r = s.rolling_friction, r = c.geometry.rolling_radius;
+        const double mu_r = s.rolling_friction;
         double k_n = 0;
         if (is(normal, "LSD")) k_n = linear_stiffness(c.material, c.geometry, s);
         else {
@@ -174,47 +170,19 @@ GranularCoefficients lammps_coefficients(const GranularCase& c) {
             out.differences.push_back("rolling C's K_r from k_n = 2E*a at the reference overlap " + format_value(c.reference_overlap) +
                                       " m (soildem: the contact's current k_n)");
         }
-        const double k_roll = 2.25 * k_n * mu_r * mu_r, k_r = k_roll * r * r;
-        const double gamma_roll = s.rolling_damping_ratio * 2 * std::sqrt(c.geometry.inertia_rolling * k_r) / (r * r);
-        out.words += " rolling sds " + num(k_roll) + " " + num(gamma_roll) + " " + num(mu_r);
-        out.differences.push_back("rolling C as sds: its dashpot also acts at full mobilisation (soildem: only while elastic)");
+        // gamma_roll = 0: at full mobilisation LAMMPS resets the stored spring to -(F_crit f/|f| + gamma v)/k, so a
+        // dashpot larger than the limit (above ~1 rad/s here) leaves the spring pointing along the rolling, and a
+        // contact that stops holds a moment that pushes it on (helper-17: a sphere stopped on the base rolls forward
+        // again; heaps 13.05 mm with soildem's dashpot, 16.03 mm without, soildem 16.01 mm without, 17.00 with)
+        const double k_roll = 2.25 * k_n * mu_r * mu_r;
+        out.words += " rolling sds " + num(k_roll) + " 0 " + num(mu_r);
+        if (s.rolling_damping_ratio > 0)
+            out.differences.push_back("rolling C as sds without its dashpot (rolling_damping_ratio = " + format_value(s.rolling_damping_ratio) +
+                                      " dropped): sds folds its dashpot into the stored spring at full mobilisation, which then "
+                                      "pushes a stopped contact on");
     }
     out.words += limit;
     return out;
-}
-
-const std::vector<LawMapping>& lammps_law_table() {
-    static const std::vector<LawMapping> rows = {
-        {Slot::Normal, "LSD", "exact", "`hooke K e_in damping tsuji` (+ `limit_damping` with lsd_clip_tension), e_in = P⁻¹(2ζ); one particle size"},
-        {Slot::Normal, "HLS", "none", "refused: pair granular has no hysteretic normal model"},
-        {Slot::Normal, "HSD", "exact", "`hertz/material E e_in ν damping tsuji limit_damping`, e_in = P⁻¹(α(ε))"},
-        {Slot::Tangential, "none", "exact", "`tangential linear_nohistory 0 0`"},
-        {Slot::Tangential, "coulomb", "approximate", "`linear_nohistory x μ_d`: a viscous force x·η_n|v_t| capped at μN for the one-step stop force"},
-        {Slot::Tangential, "linear", "exact on walls if μ_s = μ_d and F_n never pulls; approximate between spheres", "LSD: `linear_history r_K·K 0 μ`; HSD: `mindlin_rescale/force 2r_K·E* 0 μ`; the stored force turns with the contact plane differently; LAMMPS caps at μ|F_n|, soildem at μ max(0, F_n)"},
-        {Slot::Tangential, "mindlin", "approximate", "`mindlin_rescale/force 8G* x μ`: linear at 8G*a up to μN, no micro-slip or Masing branches"},
-        {Slot::Cohesion, "none", "exact", "(no cohesion term)"},
-        {Slot::Cohesion, "constant", "approximate (HSD)", "`dmt`, γ = F_a/(4πR*): no reach, dashpot unclipped; zero strength: exact; on LSD/HLS: refused"},
-        {Slot::Cohesion, "linear", "none", "refused unless its strength is 0 (then exact: no cohesion)"},
-        {Slot::Cohesion, "JKR", "approximate", "`jkr E e_in ν γ=w/2`: the neck breaks at F = −F_c (0.48 of soildem's stretch)"},
-        {Slot::Cohesion, "bond", "none", "refused: no bonded-particle model in LAMMPS 29Sep2021"},
-        {Slot::Cohesion, "EEPA", "none", "refused (`epa` models came after 2021)"},
-        {Slot::Cohesion, "HSCM-adhesion", "none", "refused: no hysteretic normal model"},
-        {Slot::Added, "added cohesion", "none", "refused: one cohesion term per contact"},
-        {Slot::Rolling, "none", "exact", "(no rolling term)"},
-        {Slot::Rolling, "A", "none", "refused: no constant-moment rolling model (sds is a spring)"},
-        {Slot::Rolling, "C", "approximate", "`rolling sds 2.25k_nμ_r² γ μ_r`: its dashpot acts also at full mobilisation; on HSD k_n at a reference overlap"},
-    };
-    return rows;
-}
-
-std::string lammps_law_table_markdown() {
-    std::string t = "| slot | soildem law | LAMMPS 29Sep2021 | maps |\n|---|---|---|---|\n";
-    for (const LawMapping& r : lammps_law_table()) {
-        const char* slot = r.slot == Slot::Normal ? "normal" : r.slot == Slot::Tangential ? "tangential"
-                         : r.slot == Slot::Rolling ? "rolling" : "cohesion";
-        t += std::string("| ") + slot + " | " + r.law + " | " + r.lammps + " | " + r.fidelity + " |\n";
-    }
-    return t;
 }
 
 }  // namespace soildem

@@ -111,10 +111,13 @@ if "$soildem" export --help >/dev/null 2>&1; then
   check "export refuses the parallel bond" refused "bond cohesion has no pair granular equivalent" export collision --engine lammps --out "$tmp/deck" --combo HSD-linear-bond
   check "export asks for --approximate" refused "pass --approximate to write it" export collision --engine lammps --out "$tmp/deck" --tangential mindlin
   check "export refuses an unknown engine" refused "engine" export collision --engine abaqus --out "$tmp/deck"
+  check "export to LIGGGHTS refuses JKR" refused "JKR cohesion has no LIGGGHTS-PUBLIC 3.8 equivalent" export collision --engine liggghts --out "$tmp/deck" --cohesion JKR --work-of-adhesion 0.1
+  check "export to LIGGGHTS refuses a spin" refused "spin = 10 rad/s" export collision --engine liggghts --out "$tmp/deck" --tangential none --spin 10
   check "a refused export writes nothing" test ! -e "$tmp/deck"
   check "export collision writes the deck" "$soildem" export collision --engine lammps --out "$tmp/deck" --tangential none --json
   cp "$tmp/out" "$tmp/export.json"
   check "the deck is exact for HSD-none-none" bash -c "grep -q '\"exact\": true' '$tmp/export.json' && grep -q 'hertz/material .* limit_damping' '$tmp/deck/in.lammps' && test -s '$tmp/deck/export.json'"
+  check "export collision for LIGGGHTS" bash -c "'$soildem' export collision --engine liggghts --out '$tmp/deck2' --tangential none --json | grep -q '\"exact\": true' && grep -q 'model hertz .* limitForce on' '$tmp/deck2/in.liggghts'"
 fi
 
 echo "cli_smoke: $passed passed, $failed failed"

@@ -28,8 +28,10 @@ soildem_boost_test(TARGET test_energy NAME energy SOURCE test_energy.cpp LIBS so
 # The contact-history stores against the plain merge they replaced (instant)
 soildem_boost_test(TARGET test_history_store NAME history_store SOURCE test_history_store.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)
 
-# soildem against LAMMPS on exported two-body decks: the exact mappings to 0.5 %, one rank and two
-# (scripts/export/check_lammps.py --quick, ~10 s; skipped when Debian's lammps is not installed)
-add_test(NAME lammps_export COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/export/check_lammps.py --quick
-         --soildem $<TARGET_FILE:soildem> --out ${CMAKE_CURRENT_BINARY_DIR}/lammps_export)
-set_tests_properties(lammps_export PROPERTIES LABELS repose TIMEOUT 60 SKIP_RETURN_CODE 77)
+# soildem against LAMMPS and LIGGGHTS on exported two-body decks: the exact mappings to 0.5 %, one rank and two
+# (scripts/export/check_peers.py --quick, ~7 s each; skipped when Debian's lammps / liggghts is not installed)
+foreach(engine lammps liggghts)
+  add_test(NAME ${engine}_export COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/export/check_peers.py --quick --engine ${engine}
+           --soildem $<TARGET_FILE:soildem> --out ${CMAKE_CURRENT_BINARY_DIR}/${engine}_export)
+  set_tests_properties(${engine}_export PROPERTIES LABELS repose TIMEOUT 60 SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""soildem against LAMMPS on the decks `soildem export` writes: two-body collisions for every mapped law, and
+"""soildem against LAMMPS (or LIGGGHTS, --engine liggghts) on the decks `soildem export` writes: two-body collisions for every mapped law, and
 the lifted-cylinder test on soildem's own packings over several seeds, each in LAMMPS on one rank and on two
 (mpirun -np 2).
 
@@ -14,11 +14,12 @@ Repose (--repose SEEDS): `soildem repose` per seed, its settled fill exported (-
 the heap height H as soildem measures it (scripts/bench/peers/heap_height.py). Agreement: |mean H_lammps -
 mean H_soildem| <= 2 sqrt(s1^2/n + s2^2/n) (the seeds' spread), for one rank and for two.
 
-usage: check_lammps.py [--quick] [--repose N [--config F.json] [--model NAME]] [--out DIR] [--json] [--soildem BIN]
+usage: check_peers.py [--engine lammps|liggghts] [--quick] [--repose N [--config F.json] [--model NAME]] [--out DIR] [--json] [--soildem BIN]
   --config  the repose case (default scripts/export/repose_hsd_linear.json, the closest to exact: HSD-linear-none,
             one friction coefficient); scripts/bench/peers/protocol_soildem.json is HSD-mindlin-none + rolling C
   --quick   the ctest subset: the exact collisions, one approximate, one two-rank run (~15 s)
-exit: 0 agreement, 1 a disagreement, 77 LAMMPS (lmp) absent.
+exit: 0 agreement, 1 a disagreement, 77 the engine (lmp, liggghts) absent.
+The export's own verdict (export.json "exact") must be the one listed per engine below, and a refusal must be one.
 """
 import argparse
 import json
@@ -33,49 +34,54 @@ here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 TOL_EXACT = 0.005
 
-# (name, mapping, collide flags); every case at dt = 1e-6 s
+# (name, what the export must call it in LAMMPS and in LIGGGHTS, collide flags); every case at dt = 1e-6 s
+E, A, R = "exact", "approximate", "refused"
 COLLISIONS = [
-    ("LSD head-on 0.5 m/s", "exact", "--normal LSD --tangential none --speed 0.5"),
-    ("LSD clipped head-on", "exact", "--normal LSD --tangential none --lsd-clip-tension --speed 0.5"),
-    ("LSD-linear clipped oblique 30 deg, sphere", "approximate",
+    ("LSD head-on 0.5 m/s", (E, E), "--normal LSD --tangential none --speed 0.5"),
+    ("LSD clipped head-on", (E, E), "--normal LSD --tangential none --lsd-clip-tension --speed 0.5"),
+    ("LSD-linear clipped oblique 30 deg, wall", (E, A),
+     "--normal LSD --tangential linear --lsd-clip-tension --friction-static 0.3 --friction-dynamic 0.3 --wall --speed 0.5 --angle 30"),
+    ("LSD-linear clipped oblique 30 deg, sphere", (A, A),
      "--normal LSD --tangential linear --lsd-clip-tension --friction-static 0.3 --friction-dynamic 0.3 --speed 0.5 --angle 30"),
-    ("LSD-linear unclipped oblique 30 deg, sphere", "approximate",
+    ("LSD-linear unclipped oblique 30 deg, sphere", (A, A),
      "--normal LSD --tangential linear --friction-static 0.3 --friction-dynamic 0.3 --speed 0.5 --angle 30"),
-    ("HSD head-on 0.05 m/s", "exact", "--normal HSD --tangential none --speed 0.05"),
-    ("HSD head-on 0.5 m/s", "exact", "--normal HSD --tangential none --speed 0.5"),
-    ("HSD head-on 2 m/s", "exact", "--normal HSD --tangential none --speed 2"),
-    ("HSD on a rigid wall", "exact", "--normal HSD --tangential none --wall --speed 0.5"),
-    ("HSD-linear oblique 60 deg, wall (sliding)", "exact",
+    ("HSD head-on 0.05 m/s", (E, E), "--normal HSD --tangential none --speed 0.05"),
+    ("HSD head-on 0.5 m/s", (E, E), "--normal HSD --tangential none --speed 0.5"),
+    ("HSD head-on 2 m/s", (E, E), "--normal HSD --tangential none --speed 2"),
+    ("HSD on a rigid wall", (E, E), "--normal HSD --tangential none --wall --speed 0.5"),
+    ("HSD-linear oblique 60 deg, wall (sliding)", (E, A),
      "--normal HSD --tangential linear --friction-static 0.3 --friction-dynamic 0.3 --wall --speed 0.5 --angle 60"),
-    ("HSD-linear oblique 20 deg, wall (sticking)", "exact",
+    ("HSD-linear oblique 20 deg, wall (sticking)", (E, A),
      "--normal HSD --tangential linear --friction-static 0.5 --friction-dynamic 0.5 --wall --speed 0.5 --angle 20"),
-    ("HSD-mindlin oblique 60 deg, wall (sliding)", "approximate",
+    ("HSD-mindlin oblique 60 deg, wall (sliding)", (A, A),
      "--normal HSD --tangential mindlin --friction-static 0.3 --friction-dynamic 0.3 --wall --speed 0.5 --angle 60"),
-    ("HSD-mindlin oblique 20 deg, wall (sticking)", "approximate",
+    ("HSD-mindlin oblique 20 deg, wall (sticking)", (A, A),
      "--normal HSD --tangential mindlin --friction-static 0.5 --friction-dynamic 0.5 --wall --speed 0.5 --angle 20"),
-    ("HSD-coulomb oblique 60 deg, wall", "approximate",
+    ("HSD-coulomb oblique 60 deg, wall", (A, A),
      "--normal HSD --tangential coulomb --friction-static 0.3 --friction-dynamic 0.3 --wall --speed 0.5 --angle 60"),
-    ("HSD-JKR head-on 0.5 m/s, w = 0.1 J/m^2", "approximate",
+    ("HSD-JKR head-on 0.5 m/s, w = 0.1 J/m^2", (A, R),
      "--normal HSD --tangential none --cohesion JKR --work-of-adhesion 0.1 --speed 0.5"),
-    ("HSD-constant head-on 0.5 m/s, f_c = 0.5", "approximate",
+    ("HSD-constant head-on 0.5 m/s, f_c = 0.5", (A, R),
      "--normal HSD --tangential none --cohesion constant --force-fraction 0.5 --speed 0.5"),
 ]
-QUICK = {"LSD head-on 0.5 m/s", "LSD-linear clipped oblique 30 deg, sphere", "HSD head-on 0.5 m/s", "HSD on a rigid wall",
+QUICK = {"LSD head-on 0.5 m/s", "LSD-linear clipped oblique 30 deg, wall", "HSD head-on 0.5 m/s", "HSD on a rigid wall",
          "HSD-linear oblique 60 deg, wall (sliding)", "HSD-JKR head-on 0.5 m/s, w = 0.1 J/m^2"}
-TWO_RANKS = {"HSD head-on 0.5 m/s", "HSD-linear oblique 60 deg, wall (sliding)", "LSD-linear clipped oblique 30 deg, sphere"}
+TWO_RANKS = {"HSD head-on 0.5 m/s", "HSD-linear oblique 60 deg, wall (sliding)"}
+ENGINES = {"lammps": ("lmp", "in.lammps", 0), "liggghts": ("liggghts", "in.liggghts", 1)}
 
 
 def run(cmd, cwd=None, env=None):
     p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if p.returncode != 0:
-        raise SystemExit(f"check_lammps: {' '.join(cmd)} failed ({p.returncode}):\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
+        raise SystemExit(f"check_peers: {' '.join(cmd)} failed ({p.returncode}):\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
     return p.stdout
 
 
-def lammps(folder, ranks):
+def peer(engine, folder, ranks):
+    exe, deck, _ = ENGINES[engine]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
-    cmd = ["lmp", "-in", "in.lammps", "-log", "log.lammps", "-screen", "none"]
+    cmd = [exe, "-in", deck, "-log", "log." + engine]  # (LIGGGHTS 3.8 crashes with -screen none: its output is captured)
     if ranks > 1:
         cmd = ["mpirun", "-np", str(ranks)] + cmd
     run(cmd, cwd=folder, env=env)
@@ -86,9 +92,8 @@ def collision_figures(folder, meta):
     dt = meta["dt_s"]
     wall = meta["wall"]
     force_steps = sum(1 for r in rows if r[1] != 0 or r[2] != 0)
-    v0, v1 = rows[0], rows[-1]
-    vn0 = v0[3] - (0 if wall else v0[5])
-    vt0 = v0[4] - (0 if wall else v0[6])
+    v1 = rows[-1]
+    vn0, vt0 = meta["v_normal_m_s"], meta["v_tangential_m_s"]  # LIGGGHTS prints from step 1, LAMMPS from step 0
     vn1 = v1[3] - (0 if wall else v1[5])
     vt1 = v1[4] - (0 if wall else v1[6])
     return {"contact_time_s": force_steps * dt, "restitution": -vn1 / vn0,
@@ -100,17 +105,24 @@ def rel(a, b):
     return abs(a - b) / max(abs(b), 1e-300)
 
 
-def check_collisions(soildem, out, quick):
+def check_collisions(soildem, out, quick, engine):
     results, ok = [], True
-    for name, mapping, flags in COLLISIONS:
+    for name, expected, flags in COLLISIONS:
+        mapping = expected[ENGINES[engine][2]]
         if quick and name not in QUICK:
             continue
         folder = os.path.join(out, "collision", name.replace(" ", "_").replace("/", "").replace(",", "").replace("=", ""))
         shutil.rmtree(folder, ignore_errors=True)
-        run([soildem, "export", "collision", "--engine", "lammps", "--out", folder, "--dt", "1e-6", "--approximate"] + flags.split())
+        p = subprocess.run([soildem, "export", "collision", "--engine", engine, "--out", folder, "--dt", "1e-6", "--approximate"]
+                           + flags.split(), capture_output=True, text=True)
+        if p.returncode != 0 or mapping == R:  # a refusal must be one line, exit 2, and expected
+            passed = mapping == R and p.returncode == 2 and not os.path.exists(folder)
+            ok = ok and passed
+            results.append({"case": name, "mapping": mapping, "refused": p.stderr.strip(), "passed": passed})
+            continue
         meta = json.load(open(os.path.join(folder, "export.json")))
         for ranks in ([1, 2] if name in TWO_RANKS else [1]):
-            lammps(folder, ranks)
+            peer(engine, folder, ranks)
             got = collision_figures(folder, meta)
             want = meta["soildem"]
             keys = ["contact_time_s", "restitution"] + (["tangential_restitution", "rebound_spin_rad_s"]
@@ -119,17 +131,18 @@ def check_collisions(soildem, out, quick):
             passed = mapping != "exact" or all(d <= TOL_EXACT for d in diff.values())
             ok = ok and passed
             results.append({"case": name, "mapping": mapping, "ranks": ranks, "exact_in_export": meta["exact"],
-                            "soildem": {k: want[k] for k in keys}, "lammps": got,
+                            "soildem": {k: want[k] for k in keys}, "peer": got,
                             "relative_difference": diff, "tolerance": TOL_EXACT if mapping == "exact" else None,
                             "passed": passed})
-            if mapping == "exact" and not meta["exact"]:
+            if (mapping == E) != meta["exact"]:
                 ok = False
                 results[-1]["passed"] = False
-                results[-1]["why"] = "export called this case approximate: " + "; ".join(meta["differences"])
+                results[-1]["why"] = ("export called this case " + ("exact" if meta["exact"] else "approximate: " +
+                                      "; ".join(meta["differences"])))
     return results, ok
 
 
-def check_repose(soildem, out, seeds, model, config):
+def check_repose(soildem, out, seeds, model, config, engine):
     runs = []
     for seed in range(1, seeds + 1):
         folder = os.path.join(out, "repose", f"seed{seed}")
@@ -138,21 +151,21 @@ def check_repose(soildem, out, seeds, model, config):
         combo = ["--combo", model] if model else []
         fig = json.loads(run([soildem, "repose", "--config", config, "--seed", str(seed), "--out", h5,
                               "--no-png", "--json", "--quiet"] + combo))
-        run([soildem, "export", "repose", "--engine", "lammps", "--config", config, "--packing", h5,
+        run([soildem, "export", "repose", "--engine", engine, "--config", config, "--packing", h5,
              "--out", folder, "--approximate"] + combo)
         meta = json.load(open(os.path.join(folder, "export.json")))
         model = meta["model"]
         row = {"seed": seed, "soildem_H_m": fig["heap_height_m"], "particles": meta["particles"],
                "soildem_particles_on_base": fig["particles_on_base"]}
         for ranks in (1, 2):
-            lammps(folder, ranks)
+            peer(engine, folder, ranks)
             h = json.loads(run([sys.executable, os.path.join(root, "scripts/bench/peers/heap_height.py"),
                                 os.path.join(folder, "final.dump"), "--base-diameter", str(meta["base_diameter_m"])]))
-            row[f"lammps_{ranks}rank_H_m"] = h["heap_height_m"]
-            row[f"lammps_{ranks}rank_particles_on_base"] = h["particles"]
+            row[f"peer_{ranks}rank_H_m"] = h["heap_height_m"]
+            row[f"peer_{ranks}rank_particles_on_base"] = h["particles"]
         runs.append(row)
-        print(f"  seed {seed}: soildem H {row['soildem_H_m']*1e3:.2f} mm, LAMMPS {row['lammps_1rank_H_m']*1e3:.2f} mm "
-              f"(1 rank) {row['lammps_2rank_H_m']*1e3:.2f} mm (2 ranks)", file=sys.stderr)
+        print(f"  seed {seed}: soildem H {row['soildem_H_m']*1e3:.2f} mm, {engine} {row['peer_1rank_H_m']*1e3:.2f} mm "
+              f"(1 rank) {row['peer_2rank_H_m']*1e3:.2f} mm (2 ranks)", file=sys.stderr)
     n = len(runs)
     summary = {"model": model, "config": os.path.relpath(config, root), "seeds": n, "runs": runs,
                "differences": meta["differences"]}
@@ -161,11 +174,11 @@ def check_repose(soildem, out, seeds, model, config):
     summary["soildem_H_mean_m"] = statistics.mean(s)
     summary["soildem_H_sd_m"] = statistics.stdev(s) if n > 1 else 0.0
     for ranks in (1, 2):
-        l = [r[f"lammps_{ranks}rank_H_m"] for r in runs]
+        l = [r[f"peer_{ranks}rank_H_m"] for r in runs]
         sd = statistics.stdev(l) if n > 1 else 0.0
         bound = 2 * math.sqrt((summary["soildem_H_sd_m"] ** 2 + sd ** 2) / n)
         d = statistics.mean(l) - summary["soildem_H_mean_m"]
-        summary[f"lammps_{ranks}rank"] = {"H_mean_m": statistics.mean(l), "H_sd_m": sd, "difference_m": d,
+        summary[f"peer_{ranks}rank"] = {"H_mean_m": statistics.mean(l), "H_sd_m": sd, "difference_m": d,
                                           "bound_2se_m": bound, "passed": abs(d) <= bound}
         ok = ok and abs(d) <= bound
     return summary, ok
@@ -180,16 +193,18 @@ def main():
     ap.add_argument("--out", default=os.path.join(root, "scripts/export/results"))
     ap.add_argument("--soildem", default=os.path.join(root, "build/soildem"))
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--engine", choices=sorted(ENGINES), default="lammps")
     a = ap.parse_args()
-    if shutil.which("lmp") is None:
-        print("check_lammps: LAMMPS (lmp) is not installed: skipped (Debian: apt-get install lammps)", file=sys.stderr)
+    exe = ENGINES[a.engine][0]
+    if shutil.which(exe) is None:
+        print(f"check_peers: {a.engine} ({exe}) is not installed: skipped (Debian: apt-get install {a.engine})", file=sys.stderr)
         sys.exit(77)
     os.makedirs(a.out, exist_ok=True)
-    version = subprocess.run(["lmp", "-h"], capture_output=True, text=True).stdout.splitlines()
-    report = {"lammps": next((l.strip() for l in version if "LAMMPS" in l or "Sep" in l), "?")}
-    report["collisions"], ok = check_collisions(a.soildem, a.out, a.quick)
+    version = subprocess.run([exe, "-h"], capture_output=True, text=True).stdout.splitlines()
+    report = {"engine": a.engine, "version": next((l.strip() for l in version if "LAMMPS" in l or "LIGGGHTS" in l), "?")}
+    report["collisions"], ok = check_collisions(a.soildem, a.out, a.quick, a.engine)
     if a.repose > 0:
-        report["repose"], ok_r = check_repose(a.soildem, a.out, a.repose, a.model, a.config)
+        report["repose"], ok_r = check_repose(a.soildem, a.out, a.repose, a.model, a.config, a.engine)
         ok = ok and ok_r
     report["passed"] = ok
     tmp = os.path.join(a.out, "check.json.tmp")
@@ -199,10 +214,14 @@ def main():
     if a.json:
         print(json.dumps(report, indent=2))
     else:
-        print(f"{'case':46s} {'map':6s} {'ranks':5s} {'t_c soildem':>12s} {'t_c LAMMPS':>12s} {'eps soildem':>11s} "
-              f"{'eps LAMMPS':>10s} {'e_t soildem':>11s} {'e_t LAMMPS':>10s}  ok")
+        print(f"{a.engine}: {report['version']}")
+        print(f"{'case':46s} {'map':6s} {'ranks':5s} {'t_c soildem':>12s} {'t_c peer':>12s} {'eps soildem':>11s} "
+              f"{'eps peer':>10s} {'e_t soildem':>11s} {'e_t peer':>10s}  ok")
         for r in report["collisions"]:
-            s, l = r["soildem"], r["lammps"]
+            if "refused" in r:
+                print(f"{r['case']:46s} {'refused':6s} {'':5s} {r['refused'][:90]}  {'yes' if r['passed'] else 'NO'}")
+                continue
+            s, l = r["soildem"], r["peer"]
             et = (f"{s['tangential_restitution']:11.4f} {l['tangential_restitution']:10.4f}"
                   if "tangential_restitution" in s else f"{'':11s} {'':10s}")
             print(f"{r['case']:46s} {r['mapping'][:6]:6s} {r['ranks']:5d} {s['contact_time_s']*1e3:9.4f} ms {l['contact_time_s']*1e3:9.4f} ms "
@@ -212,8 +231,8 @@ def main():
             print(f"repose {rp['model']}, {rp['seeds']} seeds: soildem H {rp['soildem_H_mean_m']*1e3:.2f} ± "
                   f"{rp['soildem_H_sd_m']*1e3:.2f} mm")
             for ranks in (1, 2):
-                x = rp[f"lammps_{ranks}rank"]
-                print(f"  LAMMPS {ranks} rank(s): H {x['H_mean_m']*1e3:.2f} ± {x['H_sd_m']*1e3:.2f} mm, difference "
+                x = rp[f"peer_{ranks}rank"]
+                print(f"  {a.engine} {ranks} rank(s): H {x['H_mean_m']*1e3:.2f} ± {x['H_sd_m']*1e3:.2f} mm, difference "
                       f"{x['difference_m']*1e3:+.2f} mm, bound {x['bound_2se_m']*1e3:.2f} mm: {'yes' if x['passed'] else 'NO'}")
     sys.exit(0 if ok else 1)
 
