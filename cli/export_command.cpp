@@ -36,13 +36,17 @@ CLI::App* add_common(CLI::App* cmd, ExportOptions& o) {
     return cmd;
 }
 
+/// Refuses an approximate deck unless --approximate was given, listing what differs.
+void check_exact(const ExportOptions& o, const PeerDeck& deck) {
+    if (deck.differences.empty() || o.approximate) return;
+    std::string list;
+    for (const std::string& d : deck.differences) list += (list.empty() ? "" : "; ") + d;
+    throw ExportRefused("the case maps to " + o.engine + " only approximately (" + list + "): pass --approximate to write it");
+}
+
 /// Writes the deck's files into the folder (each atomically; export.json last, so its presence means complete).
 void write_deck(const ExportOptions& o, PeerDeck deck, const std::string& data_name) {
-    if (!deck.differences.empty() && !o.approximate) {
-        std::string list;
-        for (const std::string& d : deck.differences) list += (list.empty() ? "" : "; ") + d;
-        throw ExportRefused("the case maps to " + o.engine + " only approximately (" + list + "): pass --approximate to write it");
-    }
+    check_exact(o, deck);
     std::filesystem::create_directories(o.out);
     const std::filesystem::path dir(o.out);
     if (!data_name.empty()) write_file_atomically((dir / data_name).string(), deck.data);
@@ -101,6 +105,13 @@ void export_repose(const ExportOptions& o, const ReposeExport& e) {
     std::vector<Vec3> position;
     std::vector<double> radius;
     double dt = cfg.numerics.dt > 0 ? cfg.numerics.dt : automatic_time_step(cfg);
+    auto deck_of = [&](const std::vector<Vec3>& x, const std::vector<double>& r) {
+        return o.engine == "lammps" ? lammps_repose_deck(cfg, x, r, dt, e.presettle) : liggghts_repose_deck(cfg, x, r, dt, e.presettle);
+    };
+    if (!o.approximate) {  // a refusal before the fill is run: the laws' mapping does not depend on the packing
+        const double r = 0.5 * cfg.geometry.particle_diameter;
+        check_exact(o, deck_of({Vec3(0, 0, r)}, {r}));
+    }
     if (!e.packing.empty()) {
         ParticleSnapshot p = read_particles_hdf5(e.packing, "fill");
         position = std::move(p.position);
@@ -114,8 +125,7 @@ void export_repose(const ExportOptions& o, const ReposeExport& e) {
         radius = r.fill_radius;
         dt = r.dt;
     }
-    PeerDeck deck = o.engine == "lammps" ? lammps_repose_deck(cfg, position, radius, dt, e.presettle)
-                                         : liggghts_repose_deck(cfg, position, radius, dt, e.presettle);
+    PeerDeck deck = deck_of(position, radius);
     deck.meta["packing"] = e.packing.empty() ? "soildem's fill, seed " + std::to_string(cfg.seed) : e.packing;
     write_deck(o, std::move(deck), "packing.data");
 }

@@ -1,7 +1,7 @@
 // soildem's contact laws in LAMMPS (29 Sep 2021, Debian's `lmp`): `pair_style granular` and `fix wall/gran
 // granular` coefficients law by law, and two input decks built from them - a two-body collision and the
 // lifted-cylinder test on a given packing (`soildem export`, cli/export_command.cpp). Research notes with the
-// sources: scripts/bench/peers/MAPPING.md; the agreement measured: scripts/export/check_lammps.py.
+// sources: scripts/bench/peers/MAPPING.md; the agreement measured: scripts/export/check_peers.py.
 //
 // Conventions (all SI):
 //   tsuji damping    LAMMPS' dashpot is P(e) sqrt(m* k_n) with Tsuji's polynomial

@@ -1,6 +1,6 @@
 // soildem's contact laws in LIGGGHTS-PUBLIC 3.8.0 (Debian's `liggghts`): `pair_style gran` and `fix wall/gran`,
 // law by law, and the two decks of `soildem export` (cli/export_command.cpp) for it. Research notes with the
-// sources: scripts/bench/peers/MAPPING.md; the agreement measured: scripts/export/check_lammps.py --engine liggghts.
+// sources: scripts/bench/peers/MAPPING.md; the agreement measured: scripts/export/check_peers.py --engine liggghts.
 //
 // Conventions (all SI):
 //   materials    LIGGGHTS keeps one model for all pairs and its coefficients per atom type (youngsModulus,

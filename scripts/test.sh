@@ -7,8 +7,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
 export BUILD_DIR="$build_dir"
 log="$(mktemp -t soildem-setup.XXXXXX.log)"
-# lammps: the peer the export test (ctest lammps_export) runs the exported decks in; a test dependency only
-if ! EXTRA_PACKAGES="${EXTRA_PACKAGES-lammps}" "$root/scripts/setup.sh" >"$log" 2>&1; then
+# lammps, liggghts: the peers the export tests (ctest lammps_export, liggghts_export) run the exported decks in; test
+# dependencies only
+if ! EXTRA_PACKAGES="${EXTRA_PACKAGES-lammps liggghts}" "$root/scripts/setup.sh" >"$log" 2>&1; then
   cat "$log" >&2
   echo "test: scripts/setup.sh failed (log above)" >&2
   exit 1

@@ -200,7 +200,7 @@ def main():
         print(f"check_peers: {a.engine} ({exe}) is not installed: skipped (Debian: apt-get install {a.engine})", file=sys.stderr)
         sys.exit(77)
     os.makedirs(a.out, exist_ok=True)
-    version = subprocess.run([exe, "-h"], capture_output=True, text=True).stdout.splitlines()
+    version = subprocess.run([exe, "-h"], capture_output=True, text=True, cwd=a.out).stdout.splitlines()
     report = {"engine": a.engine, "version": next((l.strip() for l in version if "LAMMPS" in l or "LIGGGHTS" in l), "?")}
     report["collisions"], ok = check_collisions(a.soildem, a.out, a.quick, a.engine)
     if a.repose > 0:
