@@ -22,7 +22,7 @@ soildem_boost_test(TARGET test_morris NAME soils_morris SOURCE test_morris.cpp L
 # reproduce redoes every run unless --resume (one combination, one seed, both scenarios; ~30 s)
 soildem_boost_test(TARGET test_reproduce NAME soils_reproduce SOURCE test_reproduce.cpp
                    LIBS nlohmann_json::nlohmann_json LABEL soils TIMEOUT 240 BINARY)
-# Shards of one run journal started at once by GNU parallel (calibrate, sensitivity): one process's outputs, each
-# run made once, the merge's checks (~20 s; skipped without GNU parallel)
+# Shards of one run journal started at once by GNU parallel (calibrate, sensitivity, diagnose; sweep on one folder):
+# one process's outputs, each run made once, the merge's checks (~30 s; skipped without GNU parallel)
 add_test(NAME soils_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shards.sh $<TARGET_FILE:soildem>)
 set_tests_properties(soils_shards PROPERTIES LABELS soils TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Shards started at once as a job array would start them: calibrate (3 shards) and sensitivity (2) on one run
-# journal, sweep (2) on one folder, all on the tiny case, must write what one process writes (but for wall times
+# Shards started at once as a job array would start them: calibrate (3 shards), sensitivity (2) and diagnose (2)
+# on one run journal each, sweep (2) on one folder, all on the tiny case, must write what one process writes (but for wall times
 # and run counts) and make every run exactly once between them (the journal's keys equal the single run's, none
 # twice); a merge (--merge) must make nothing, pass on the shards' output and refuse a plan it does not hold.
 #   test_shards.sh PATH/TO/soildem                      (ctest: the shards started by GNU parallel)
@@ -59,6 +59,22 @@ sensitivity=(sensitivity --config "$work/tiny.json" --combos 1.2.2 --trajectorie
 launch 2 "${sensitivity[@]}" --out "$work/sen2"
 same_keys_once "$work/sen1/sensitivity_runs.jsonl" "$work/sen2/sensitivity_runs.jsonl"
 cmp -s "$work/sen1/sensitivity.csv" "$work/sen2/sensitivity.csv" || fail "sharded sensitivity.csv differs"
+cat >"$work/measured.csv" <<'CSV'
+soil,moisture_pct,angle_deg,angle_min_deg,angle_max_deg,clay_pct
+sandy loam,12,15.1,14.8,15.4,15
+light loam,22,20.0,19.0,21.0,25
+medium loam,28.5,25.0,24.0,26.0,37.5
+CSV
+diagnose=(diagnose --measured "$work/measured.csv" --baseline 3.2.1 --config "$work/tiny.json" --candidates clay_cohesion
+          --seeds 1 --rounds 1 --quiet)
+"$soildem" "${diagnose[@]}" --out "$work/dia1" --jobs 1 >/dev/null 2>&1
+launch 2 "${diagnose[@]}" --out "$work/dia2"
+same_keys_once "$work/dia1/runs.jsonl" "$work/dia2/runs.jsonl"
+cmp -s "$work/dia1/diagnosis.csv" "$work/dia2/diagnosis.csv" || fail "sharded diagnosis.csv differs"
+diff <(no_wall "$work/dia1/diagnosis.md" | grep -v '^Produced by') <(no_wall "$work/dia2/diagnosis.md" | grep -v '^Produced by') >/dev/null ||
+  fail "sharded diagnosis.md differs"
+"$soildem" "${diagnose[@]}" --out "$work/dia2" --merge >/dev/null 2>"$work/merge.err" || fail "the diagnosis merge refused: $(cat "$work/merge.err")"
+
 sweep=(sweep --config "$work/tiny.json" --combos 1.2.2,3.2.3 --seeds 2 --quiet)
 "$soildem" "${sweep[@]}" --out "$work/sw1" --jobs 1 >/dev/null 2>&1
 launch 2 "${sweep[@]}" --out "$work/sw2"
@@ -71,4 +87,4 @@ if "$soildem" sweep --config "$work/tiny.json" --combos 1.2.2 --seeds 3 --out "$
 fi
 grep -q "1 missing (1.2.2_LSD-coulomb-linear_seed3), 0 with other parameters, 2 not of this plan" "$work/merge.err" || fail "sweep merge: $(cat "$work/merge.err")"
 
-echo "shards ($via): calibrate 3 shards, sensitivity 2 and sweep 2 equal to one process, every run made once, merge checked"
+echo "shards ($via): calibrate 3 shards, sensitivity 2, diagnose 2 and sweep 2 equal to one process, every run made once, merge checked"
