@@ -84,8 +84,10 @@ std::string model_words(const ModelChoice& m, const std::vector<Interaction>& al
         differences.push_back("rolling A as cdt: mu_r R* times the elastic normal force (no dashpot part), no bound by the spin "
                               "(it may jitter about rest)");
     if (is(rolling, "C"))
-        differences.push_back("rolling C as epsd: K_r from LIGGGHTS's k_n (on Hertz (4/3) E* a, 2/3 of soildem's 2 E* a; the "
-                              "damping ratio scaled by sqrt(3/2) to keep the damping moment), its spring and dashpot not capped together");
+        differences.push_back("rolling C as epsd without its dashpot: epsd adds the dashpot moment uncapped while the spring is below "
+                              "the limit (soildem caps spring and dashpot together at mu_r N R_r), which at these grains brakes a "
+                              "sphere rolling down a heap with 5-100 times the limit (helper-18: heaps 25.25 mm with it, 14.77 "
+                              "without, soildem 16.01 without); and K_r from LIGGGHTS's k_n, on Hertz (4/3) E* a, 2/3 of soildem's 2 E* a");
     return w;
 }
 
@@ -112,10 +114,7 @@ PairValues pair_values(const ModelChoice& m, const Interaction& c, std::vector<s
     if (!is(tangential, "none") && mu_s != mu_d)
         differences.push_back(c.who + ": one friction coefficient mu = " + format_value(v.friction) + " (soildem's mu_s = " +
                               format_value(mu_s) + ", mu_d = " + format_value(mu_d) + ")");
-    if (!is(rolling, "none")) {
-        v.rolling_friction = s.rolling_friction;
-        v.rolling_damping = s.rolling_damping_ratio * (is(normal, "LSD") ? 1.0 : std::sqrt(1.5));
-    }
+    if (!is(rolling, "none")) v.rolling_friction = s.rolling_friction;  // rolling_damping 0: see model_words
     return v;
 }
 

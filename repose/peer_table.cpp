@@ -52,7 +52,7 @@ const std::vector<LawMapping>& peer_law_table() {
          "approximate", "`rolling_friction cdt`: μ_r R* times the elastic normal force, no bound by the spin"},
         {Slot::Rolling, "C", "approximate",
          "`rolling sds 2.25k_nμ_r² 0 μ_r`: no dashpot (sds folds it into the spring at the limit, which then pushes a stopped contact on); on HSD k_n at a reference overlap",
-         "approximate", "`rolling_friction epsd`: K_r from LIGGGHTS's k_n, (4/3)E*a on Hertz (2/3 of soildem's), damping scaled by √(3/2)"},
+         "approximate", "`rolling_friction epsd`, no dashpot (epsd's is not capped at the limit); K_r from LIGGGHTS's k_n, (4/3)E*a on Hertz (2/3 of soildem's)"},
     };
     return rows;
 }
