@@ -66,6 +66,13 @@ void commit_tmp_file(const std::string& path) {
 }
 
 
+void set_combination(ReposeConfig& cfg, const std::string& combo) {
+    if (combo.empty()) return;
+    const RollingId keep = cfg.model.rolling;
+    cfg.model = parse_combination(combo);
+    if (combo.find("+rolling-") == std::string::npos) cfg.model.rolling = keep;
+}
+
 std::string format_number(double x) {
     if (std::isnan(x)) return "nan";
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";

@@ -35,6 +35,10 @@ void print_json(const json& j);
 /// Renames `path.tmp` over `path` (for files another program wrote to `path.tmp`).
 void commit_tmp_file(const std::string& path);
 
+/// Sets a repose configuration's laws from --combo (a paper name or id); a name without "+rolling-" keeps the
+/// configuration's rolling law (a scenario file's rolling C survives `--combo 3.2.3`).
+void set_combination(ReposeConfig& cfg, const std::string& combo);
+
 /// A number as text that reads back to the same double ("%.17g" trimmed to the shortest exact form).
 std::string format_number(double);
 

@@ -93,11 +93,7 @@ struct ReposeExport {
 void export_repose(const ExportOptions& o, const ReposeExport& e) {
     ReposeConfig cfg;
     if (!e.config.empty()) cfg = load_config(e.config);
-    if (!e.combo.empty()) {
-        const RollingId keep = cfg.model.rolling;
-        cfg.model = parse_combination(e.combo);
-        if (e.combo.find("+rolling-") == std::string::npos) cfg.model.rolling = keep;
-    }
+    set_combination(cfg, e.combo);
     if (e.seed) cfg.seed = *e.seed;
     cfg = resolve_law_values(cfg);
     validate(cfg);

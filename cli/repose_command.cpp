@@ -59,11 +59,7 @@ void print_figures(const json& j, int width) {
 void run(const ReposeOptions& o) {
     ReposeConfig cfg;
     if (!o.config.empty()) cfg = load_config(o.config);
-    if (!o.combo.empty()) {
-        const RollingId keep = cfg.model.rolling;
-        cfg.model = parse_combination(o.combo);
-        if (o.combo.find("+rolling-") == std::string::npos) cfg.model.rolling = keep;
-    }
+    set_combination(cfg, o.combo);
     if (!o.rolling.empty()) cfg.model.rolling = parse_law<Slot::Rolling>(o.rolling);
     if (o.rolling_friction >= 0)
         for (InteractionSpec* s : {&cfg.particle_particle, &cfg.particle_cylinder, &cfg.particle_base})

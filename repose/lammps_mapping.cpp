@@ -66,14 +66,11 @@ GranularCoefficients lammps_coefficients(const GranularCase& c) {
     const std::string who = c.who.empty() ? std::string("interaction") : c.who;
     auto refuse = [&](const std::string& why) { throw ExportRefused(who + ": " + why); };
 
-    if (s.bridge_volume > 0 || s.added_work_of_adhesion > 0 || s.added_force_fraction > 0)
+    if (has_added_cohesion(s))
         refuse("added cohesion (bridge_volume, added_work_of_adhesion, added_force_fraction) has no LAMMPS counterpart: "
                "pair granular allows one cohesion term per contact");
     if (is(normal, "HLS")) refuse("HLS (Walton-Braun) has no LAMMPS 29Sep2021 equivalent: pair granular has no hysteretic normal model");
-    // A cohesion law at zero strength is the plain normal law (scenario A's constant and linear cohesion).
-    const bool pulls = (is(cohesion, "constant") && s.force_fraction > 0) || (is(cohesion, "linear") && s.stiffness_fraction > 0) ||
-                       (is(cohesion, "JKR") && s.work_of_adhesion > 0) || is(cohesion, "bond") || is(cohesion, "EEPA") ||
-                       is(cohesion, "HSCM-adhesion");
+    const bool pulls = cohesion_acts(c.model, s);
     if (pulls && !is(cohesion, "JKR") && !is(cohesion, "constant"))
         refuse(cohesion + " cohesion has no pair granular equivalent in LAMMPS 29Sep2021");
     if (pulls && is(cohesion, "constant") && !is(normal, "HSD"))

@@ -26,22 +26,19 @@ struct Interaction {
 
 /// The per-type-pair values of one interaction.
 struct PairValues {
-    double restitution = 1, friction = 0, rolling_friction = 0, rolling_damping = 0, kn = 0, kt = 0, gamman = 0;
+    double restitution = 1, friction = 0, rolling_friction = 0, kn = 0, kt = 0, gamman = 0;
 };
 
 void refuse_unmappable(const ModelChoice& m, const Interaction& c) {
     const std::string normal{to_string(m.normal)}, cohesion{to_string(m.cohesion)};
     const InteractionSpec& s = c.spec;
     auto refuse = [&](const std::string& why) { throw ExportRefused(c.who + ": " + why); };
-    if (s.bridge_volume > 0 || s.added_work_of_adhesion > 0 || s.added_force_fraction > 0)
+    if (has_added_cohesion(s))
         refuse("added cohesion (bridge_volume, added_work_of_adhesion, added_force_fraction): LIGGGHTS allows one cohesion model");
     if (is(normal, "HLS"))
         refuse("HLS: LIGGGHTS 3.8's hooke/hysteresis takes k1 from characteristicVelocity and its phiF holds for one impact speed "
                "(scripts/bench/peers/MAPPING.md N2): not written");
-    const bool pulls = (is(cohesion, "constant") && s.force_fraction > 0) || (is(cohesion, "linear") && s.stiffness_fraction > 0) ||
-                       (is(cohesion, "JKR") && s.work_of_adhesion > 0) || is(cohesion, "bond") || is(cohesion, "EEPA") ||
-                       is(cohesion, "HSCM-adhesion");
-    if (pulls) refuse(cohesion + " cohesion has no LIGGGHTS-PUBLIC 3.8 equivalent written (no JKR, no constant force, no bonds)");
+    if (cohesion_acts(m, s)) refuse(cohesion + " cohesion has no LIGGGHTS-PUBLIC 3.8 equivalent written (no JKR, no constant force, no bonds)");
 }
 
 /// `model ... tangential ... [rolling_friction ...]` and its keywords: one model for every pair in LIGGGHTS.
@@ -114,7 +111,7 @@ PairValues pair_values(const ModelChoice& m, const Interaction& c, std::vector<s
     if (!is(tangential, "none") && mu_s != mu_d)
         differences.push_back(c.who + ": one friction coefficient mu = " + format_value(v.friction) + " (soildem's mu_s = " +
                               format_value(mu_s) + ", mu_d = " + format_value(mu_d) + ")");
-    if (!is(rolling, "none")) v.rolling_friction = s.rolling_friction;  // rolling_damping 0: see model_words
+    if (!is(rolling, "none")) v.rolling_friction = s.rolling_friction;
     return v;
 }
 
@@ -156,11 +153,13 @@ std::string materials_and_model(const ModelChoice& m, const std::vector<Material
         << pair_property("m4", "coefficientFriction", table(&PairValues::friction));
     const std::string rolling{to_string(m.rolling)};
     if (!is(rolling, "none")) out << pair_property("m5", "coefficientRollingFriction", table(&PairValues::rolling_friction));
-    if (is(rolling, "C")) out << pair_property("m6", "coefficientRollingViscousDamping", table(&PairValues::rolling_damping));
+    const std::vector<std::vector<double>> zeros(n, std::vector<double>(n, 0.0));
+    // epsd without its dashpot (model_words says why); soildem's linear law has no tangential dashpot either
+    if (is(rolling, "C")) out << pair_property("m6", "coefficientRollingViscousDamping", zeros);
     if (is(to_string(m.normal), "LSD"))
         out << pair_property("m7", "kn", table(&PairValues::kn)) << pair_property("m8", "kt", table(&PairValues::kt))
             << pair_property("m9", "gamman_abs", table(&PairValues::gamman))
-            << pair_property("m10", "gammat_abs", std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0)));
+            << pair_property("m10", "gammat_abs", zeros);
     return out.str();
 }
 

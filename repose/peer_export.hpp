@@ -61,6 +61,19 @@ inline double reference_load(double radius, double density, double column_height
     return m * kGravity * std::max(1.0, column_height / (4 * radius));
 }
 
+/// Whether a contact's cohesion law acts: a law at zero strength (scenario A's constant and linear cohesion,
+/// JKR at w = 0) is its normal law alone, which both engines map; EEPA, HSCM-adhesion and the bond always act.
+inline bool cohesion_acts(const ModelChoice& m, const InteractionSpec& s) {
+    const std::string_view c = to_string(m.cohesion);
+    return (c == "constant" && s.force_fraction > 0) || (c == "linear" && s.stiffness_fraction > 0) ||
+           (c == "JKR" && s.work_of_adhesion > 0) || c == "bond" || c == "EEPA" || c == "HSCM-adhesion";
+}
+
+/// Whether the added-cohesion slot (cohesion/added_cohesion.hpp) is on; neither engine has a second cohesion term.
+inline bool has_added_cohesion(const InteractionSpec& s) {
+    return s.bridge_volume > 0 || s.added_work_of_adhesion > 0 || s.added_force_fraction > 0;
+}
+
 /// A number the engines read back to the same double.
 std::string deck_number(double);
 
