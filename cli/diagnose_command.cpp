@@ -59,7 +59,7 @@ void add_diagnose_command(CLI::App& app) {
     cmd->add_option("--measured", o->measured, "measured conditions CSV (soils/data/table4_conditions.csv format)")->required();
     cmd->add_option("--baseline", o->baseline, "baseline combination (name or id, e.g. HSD-mindlin-linear or 3.3.2)")->required();
     cmd->add_option("--config", o->config, "JSON scenario for the baseline (e.g. soils/scenarios/table3_only.json)");
-    cmd->add_option("--candidates", o->candidates, "comma-separated candidate effects, or all")->capture_default_str();
+    cmd->add_option("--candidates", o->candidates, "comma-separated candidate effects, all (the five effects) or all+mappings (with clay cohesion's alternative mappings)")->capture_default_str();
     cmd->add_option("--out", o->out, "output folder (diagnosis.md/.json/.csv/.png and the run journal runs.jsonl)")->capture_default_str();
     cmd->add_option("--seeds", o->d.seeds, "seeds per condition")->capture_default_str();
     cmd->add_option("--jobs", o->d.jobs, "runs at a time")->capture_default_str();
@@ -74,6 +74,7 @@ void add_diagnose_command(CLI::App& app) {
         const ReposeConfig base = baseline_config(o->config, o->baseline);
         const auto rows = read_conditions(o->measured, true);
         const auto cands = parse_candidates(o->candidates);
+        scored_conditions(base, rows);  // too few within the test's reach: refused before anything is written
         std::filesystem::create_directories(o->out);
         RunCache cache(o->out + "/runs.jsonl");  // resumable: runs already journalled are not repeated
         o->journal_options.apply(cache);
@@ -85,10 +86,13 @@ void add_diagnose_command(CLI::App& app) {
         cmdline << "soildem diagnose --measured " << o->measured << " --baseline " << o->baseline
                 << (o->config.empty() ? "" : " --config " + o->config) << " --candidates " << o->candidates << " --seeds "
                 << o->d.seeds << " --rounds " << o->d.max_rounds;
-        write_diagnosis(o->out, d, rows, cmdline.str());
-        const json j = to_json(d, rows);
+        write_diagnosis(o->out, d, cmdline.str());
+        const json j = to_json(d);
         if (o->json) print_json(j);
         else {
+            for (const auto& e : d.excluded)
+                std::printf("left out: %s at %g %% moisture: %s\n", e.row.soil.c_str(), e.row.moisture_pct, e.reason.c_str());
+            for (const auto& w : d.baseline_warnings) std::printf("warning: %s\n", w.c_str());
             for (const auto& r : j["rounds"])
                 std::printf("round: %-20s strength %-10s gap %.2f -> %s deg  (%s)\n", r["named_effect"].get<std::string>().c_str(),
                             r["strength"].is_null() ? "-" : std::to_string(r["strength"].get<double>()).c_str(),

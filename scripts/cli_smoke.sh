@@ -80,7 +80,9 @@ if "$soildem" diagnose --help >/dev/null 2>&1; then
   check "synthesize refuses a strength out of range" refused "strength of rolling_resistance" synthesize --baseline 3.2.1 --hidden rolling_resistance --strength 9 --conditions "$tmp/m.csv" --out "$tmp/h.csv"
   check "synthesize refuses a missing column" refused "missing column 'moisture_pct'" synthesize --baseline 3.2.1 --conditions <(echo 'soil,x') --out "$tmp/h.csv"
   check "diagnose refuses a bad angle range" refused "angle_min_deg <= angle_deg" diagnose --baseline 3.2.1 --measured <(printf 'soil,moisture_pct,angle_deg,angle_min_deg,angle_max_deg\ns,10,20,21,22\n')
+  check "diagnose leaves out a condition beyond the test's reach, and refuses too few left" refused "within the test's reach (got 2 of 3; above 42.7 deg" diagnose --baseline 3.2.1 --out "$tmp/dg" --measured <(printf 'soil,moisture_pct,angle_deg,angle_min_deg,angle_max_deg\ns,10,20,19,21\ns,12,22,21,23\nt,14,50,48,52\n')
   check "no half-written synthetic data" test ! -e "$tmp/h.csv"
+  check "nothing written for a refused diagnosis" test ! -e "$tmp/dg"
 fi
 
 if "$soildem" compare --help >/dev/null 2>&1; then

@@ -8,7 +8,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 dir="${SANITIZE_DIR:-$root/build-sanitize}"
 jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
-fast_soils=(matching recommend claims compare table1_rows)
+fast_soils=(matching recommend claims compare table1_rows diagnose_screen)
 
 cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DSOILDEM_SANITIZE=ON \
       -DSOILDEM_ONLY_MODELS=LSD-coulomb-constant-none >/dev/null

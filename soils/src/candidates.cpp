@@ -38,10 +38,18 @@ std::string clay_refusal(const ReposeConfig& base, const std::vector<Condition>&
         return "an added JKR adhesion is refused: " + normal_rule_text(AddedCohesion::jkr_info);
     return needs_covariate(rows, "clay_pct");
 }
-void clay_cohesion(ReposeConfig& c, const Condition& row, double w_ref) {
-    const double w = w_ref * (row.covariate("clay_pct", 0) / 30) * (row.moisture_pct / 20);
+void add_clay_work(ReposeConfig& c, double w) {
     if (c.model.cohesion == law_id<JohnsonKendallRoberts>) c.particle_particle.work_of_adhesion += w;  // one JKR law, more adhesion
     else c.particle_particle.added_work_of_adhesion = w;
+}
+void clay_cohesion(ReposeConfig& c, const Condition& row, double w_ref) {
+    add_clay_work(c, w_ref * (row.covariate("clay_pct", 0) / 30) * (row.moisture_pct / 20));
+}
+void clay_cohesion_optimum(ReposeConfig& c, const Condition& row, double w_ref) {
+    add_clay_work(c, w_ref * (row.covariate("clay_pct", 0) / 30) * moisture_optimum_factor(row.moisture_pct));
+}
+void clay_cohesion_clay_only(ReposeConfig& c, const Condition& row, double w_ref) {
+    add_clay_work(c, w_ref * (row.covariate("clay_pct", 0) / 30));
 }
 
 void wall_friction(ReposeConfig& c, const Condition& row, double mu) {
@@ -65,26 +73,44 @@ const std::vector<Candidate>& candidates() {
         {"rolling_resistance", "particle shape as rolling resistance (type C), mu_r on every contact", "-",
          {0, 0.05, 0.1, 0.2, 0.35}, always, rolling_resistance,
          {0.04, 0.4, "rolling-friction angle arctan(mu_r) 2.3-21.8 deg",
-          "soil DEM calibrations 0.13-0.36 (Qi et al. 2025; Agriculture 15:1365, 2025), measured 0.045; Ai et al. 2011"}},
+          "soil DEM calibrations 0.13-0.36 (Qi et al. 2025; Agriculture 15:1365, 2025), measured 0.045; Ai et al. 2011"}, "", false},
         {"capillary_cohesion", "liquid bridges (Willett force, Lian rupture), surface tension k x water's, volume from moisture",
          "x 0.072 N/m", {0, 0.25, 0.5, 1, 2, 5, 20}, always, capillary_cohesion,
          {0, 15, "Bond number 2 pi R k gamma_w/(m g) = 0.665 k <= 10 (water alone: k <= 1)",
-          "Willett et al. 2000; Rumpf 1962 with the critical height of a cut (derived, PLAUSIBLE_RANGES.md)"}},
+          "Willett et al. 2000; Rumpf 1962 with the critical height of a cut (derived, PLAUSIBLE_RANGES.md)"}, "", false},
         {"clay_cohesion", "JKR work of adhesion growing with clay and moisture, w = s (clay/30 %)(moisture/20 %)", "J/m^2",
          {0, 0.25, 0.5, 1, 2, 4}, clay_refusal, clay_cohesion,
          {0, 1.2, "Bond number 1.5 pi w R*/(m g) <= 10 at the wettest heavy loam (w = 2.49 s)",
-          "soil JKR calibration w = 0.46 J/m^2 (Qi et al. 2025); Rumpf 1962 (derived, PLAUSIBLE_RANGES.md)"}},
+          "soil JKR calibration w = 0.46 J/m^2 (Qi et al. 2025); Rumpf 1962 (derived, PLAUSIBLE_RANGES.md)"}, "", false},
         {"wall_friction", "soil-wall friction of the cylinder and base, mu_w = s x wall_roughness", "-",
          {0.2, 0.6, 1.0, 1.4}, always, wall_friction,
          {0.2, 0.8, "soil-steel friction angle 11.3-38.7 deg",
-          "Manuwa & Afolabi 2007 (steel 0.19-0.39); Manuwa 2012 (0.13-0.85); calibrations 0.31-0.69; the paper 0.6"}},
+          "Manuwa & Afolabi 2007 (steel 0.19-0.39); Manuwa 2012 (0.13-0.85); calibrations 0.31-0.69; the paper 0.6"}, "", false},
         {"cementation", "clay bonds between aggregates, independent of water: attraction of s (clay/30 %) particle weights "
                         "within 0.05 d", "weights", {0, 0.5, 1, 2, 4}, cementation_refusal, cementation,
          {0, 1, "Bond number s clay/30 <= 1.75 at 52.5 % clay (a freshly poured sample keeps few bonds)",
-          "Kemper & Rosenau 1984 (bonds re-form over months); Rumpf 1962 (derived, PLAUSIBLE_RANGES.md)"}},
+          "Kemper & Rosenau 1984 (bonds re-form over months); Rumpf 1962 (derived, PLAUSIBLE_RANGES.md)"}, "", false},
+        // alternative mappings of clay cohesion (issue 13 item 4): the same JKR unit, another law from the row to w
+        {"clay_cohesion_optimum", "JKR work of adhesion rising with moisture to an optimum and falling beyond it, "
+                                  "w = s (clay/30 %) x e^(1-x), x = moisture/20 %", "J/m^2",
+         {0, 0.25, 0.5, 1, 2, 4}, clay_refusal, clay_cohesion_optimum,
+         {0, 1.65, "Bond number 3.46 s f <= 10 at the most cohesive Table 4 condition (heavy loam at 22 %: f = 1.74)",
+          "cohesion falling as the pores fill (Mitarai & Nori 2006, review); Rumpf 1962 (derived, PLAUSIBLE_RANGES.md)"},
+         "clay_cohesion", true},
+        {"clay_cohesion_clay_only", "JKR work of adhesion from clay alone, w = s (clay/30 %)", "J/m^2",
+         {0, 0.25, 0.5, 1, 2, 4}, clay_refusal, clay_cohesion_clay_only,
+         {0, 1.65, "Bond number 3.46 s f <= 10 at 52.5 % clay (f = 1.75)", "Rumpf 1962 (derived, PLAUSIBLE_RANGES.md)"},
+         "clay_cohesion", true},
     };
     return table;
 }
+
+double moisture_optimum_factor(double moisture_pct) {
+    const double x = moisture_pct / kOptimumMoisture;
+    return x * std::exp(1 - x);
+}
+
+const std::string& effect_of(const Candidate& c) { return c.family.empty() ? c.name : c.family; }
 
 const char* to_string(Plausibility p) {
     switch (p) {
@@ -113,8 +139,9 @@ const Candidate& find_candidate(const std::string& name) {
 
 std::vector<const Candidate*> parse_candidates(const std::string& list) {
     std::vector<const Candidate*> out;
-    if (list.empty() || list == "all") {
-        for (const auto& c : candidates()) out.push_back(&c);
+    if (list.empty() || list == "all" || list == "all+mappings") {
+        for (const auto& c : candidates())
+            if (!c.alternative || list == "all+mappings") out.push_back(&c);
         return out;
     }
     std::stringstream s(list);

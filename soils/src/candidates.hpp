@@ -9,6 +9,12 @@
 // | wall_friction      | mu_w [-], 0.2-1.4                         | cylinder and base mu_s = s x wall_roughness           |
 // | cementation        | f [weights], 0-4                          | constant attraction f_b = s clay/30 % within 0.05 d   |
 //
+// Alternative mappings (issue 13 item 4; tried with --candidates all+mappings or by name, scored by the same
+// evidence, so the residual's shape chooses between them; never added on top of their own effect):
+// | clay_cohesion_optimum   | w_ref [J/m^2], 0-4 | JKR w = s (clay/30 %) x e^(1-x), x = moisture/20 % (rises to an  |
+// |                         |                    | optimum at 20 %, then falls)                                     |
+// | clay_cohesion_clay_only | w_ref [J/m^2], 0-4 | JKR w = s (clay/30 %), whatever the moisture                     |
+//
 // Signatures (what makes them distinguishable): rolling resistance shifts every condition alike and does not
 // scale with size; a bridge's force is 2 pi R gamma (Bond number ~ 1/d^2) and barely depends on moisture;
 // clay cohesion follows clay x moisture (and 1/d^2); wall friction follows the walls; cementation follows clay
@@ -69,7 +75,18 @@ struct Candidate {
     /// Switches the effect on at `strength` for the row's conditions.
     void (*apply)(ReposeConfig&, const Condition& row, double strength);
     PlausibleRange plausible;
+    std::string family;         ///< an alternative mapping: the effect it maps ("": the candidate is its own effect)
+    bool alternative = false;   ///< an alternative mapping: tried by --candidates all+mappings or by name, not by all
 };
+
+/// The optimum mapping's moisture law: f = x e^(1 - x), x = moisture / kOptimumMoisture (1 at the optimum, 0 dry,
+/// falling beyond it as a wet granular medium's cohesion does once its pores fill).
+constexpr double kOptimumMoisture = 20;  ///< [%] within the plastic limits of loams (about 15-25 %); the mapping's one choice
+double moisture_optimum_factor(double moisture_pct);
+
+/// The effect a candidate stands for: its family, or its own name. Two mappings of one effect are never added
+/// together.
+const std::string& effect_of(const Candidate&);
 
 /// The interval [low, high] (NaN ends: the point `strength`) against c.plausible: inside it, crossing one of its
 /// ends, or wholly outside.
@@ -81,7 +98,8 @@ const std::vector<Candidate>& candidates();
 /// Looks a candidate up by name; throws std::invalid_argument listing the known names.
 const Candidate& find_candidate(const std::string& name);
 
-/// Comma-separated list -> candidates ("all" or empty = every candidate).
+/// Comma-separated list -> candidates ("all" or empty = every candidate but the alternative mappings;
+/// "all+mappings" = every one).
 std::vector<const Candidate*> parse_candidates(const std::string& list);
 
 }  // namespace soildem

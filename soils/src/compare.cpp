@@ -1,4 +1,5 @@
 #include "compare.hpp"
+#include "text_format.hpp"
 
 #include "report.hpp"
 #include "repose/output.hpp"
@@ -25,12 +26,6 @@ bool same_physics(const nlohmann::json& a, const nlohmann::json& b) {
         if (rb.contains(key) && rb[key] != value) return false;
     }
     return true;
-}
-
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
 }
 
 }  // namespace

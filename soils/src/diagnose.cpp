@@ -1,4 +1,5 @@
 #include "diagnose.hpp"
+#include "text_format.hpp"
 
 #include "naming_rule.hpp"
 #include "repose/output.hpp"
@@ -37,25 +38,36 @@ namespace {
 
 struct Simulated {
     std::vector<double> mean, sd;  // per row
+    std::vector<int> columns;      // per row: seeds that left a column
+    std::vector<std::string> states;  // per run (row-major)
+    std::vector<RunHealth> health;    // per run
 };
 
-/// Mean and sd over `seeds` for every row of a model.
+/// Mean and sd over `seeds` for every row of a model. `censor`: a column scores against the row's measured angle
+/// (diagnose_screen.hpp: scored_angle); otherwise every run's own angle (synthetic "measurements").
 Simulated run_model(const ReposeConfig& base, const std::vector<Condition>& rows, const std::vector<AddedEffect>& effects,
                     const std::vector<unsigned long>& seeds, int jobs, RunCache& cache, const std::string& label, bool show,
-                    bool unstable_is_nan = false) {
+                    bool unstable_is_nan, bool censor) {
     std::vector<ReposeConfig> all;
     for (const auto& row : rows)
         for (unsigned long s : seeds) all.push_back(config_for(base, row, effects, s));
-    const std::vector<double> a =
-        simulate(all, cache, jobs, show ? progress_lines("diagnose: " + label) : nullptr, unstable_is_nan);
     Simulated out;
+    std::vector<double> a = simulate(all, cache, jobs, show ? progress_lines("diagnose: " + label) : nullptr, unstable_is_nan,
+                                     &out.states, nullptr, &out.health);
+    const std::size_t n = seeds.size();
     for (std::size_t r = 0; r < rows.size(); ++r) {
+        int columns = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = r * n + k;
+            columns += is_column(out.states[i]);
+            if (censor) a[i] = scored_angle(a[i], out.states[i], rows[r].angle_deg);
+        }
         double m = 0, v = 0;
-        const std::size_t n = seeds.size();
         for (std::size_t k = 0; k < n; ++k) m += a[r * n + k] / n;
         for (std::size_t k = 0; k < n; ++k) v += (a[r * n + k] - m) * (a[r * n + k] - m);
         out.mean.push_back(m);
         out.sd.push_back(n > 1 ? std::sqrt(v / (n - 1)) : 0.0);
+        out.columns.push_back(columns);
     }
     return out;
 }
@@ -152,10 +164,36 @@ double calibrate_strength(const CandidateScore& c, const std::vector<Condition>&
     return x;
 }
 
-std::string fmt(const char* f, double x) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, x);
-    return b;
+/// The proposal that would tell an ambiguous round's tied candidates apart (next_measurement.hpp): each tied
+/// candidate at its calibrated strength, on top of the model going in, at every proposed condition.
+NextMeasurement find_next_measurement(const ReposeConfig& baseline, const std::vector<Condition>& rows,
+                                      const std::vector<AddedEffect>& effects, const DiagnosisRound& R,
+                                      const std::vector<unsigned long>& seeds, const DiagnoseOptions& o, RunCache& cache) {
+    const bool with_clay = std::all_of(rows.begin(), rows.end(), [](const Condition& r) { return std::isfinite(r.covariate("clay_pct", NAN)); });
+    const std::vector<Proposal> props = proposals(rows[median_row(rows)], baseline.geometry.particle_diameter, with_clay);
+    std::vector<Condition> at;
+    for (const auto& p : props) at.push_back(p.row);
+    std::vector<std::vector<double>> mean(props.size()), sd(props.size());
+    for (const std::string& name : R.indistinguishable) {
+        const auto score = std::find_if(R.scores.begin(), R.scores.end(), [&](const CandidateScore& c) { return c.name == name; });
+        auto with = effects;
+        with.push_back({&find_candidate(name), score->strength});
+        const Simulated sim = run_model(baseline, at, with, seeds, o.jobs, cache, "next measurement: " + name, o.progress, true, true);
+        for (std::size_t p = 0; p < props.size(); ++p) mean[p].push_back(sim.mean[p]), sd[p].push_back(sim.sd[p]);
+    }
+    return choose_next_measurement(props, R.indistinguishable, mean, sd, static_cast<int>(seeds.size()), measurement_sd(rows));
+}
+
+/// One clause for the verdict.
+std::string describe(const NextMeasurement& m) {
+    if (!m.found) return "no condition to propose";
+    const Condition& r = m.proposal.row;
+    std::string s = "the next measurement: " + m.proposal.experiment + " (" + m.proposal.covariate + " = " + fmt("%g", m.proposal.value) +
+                    ", from " + r.soil + " at " + fmt("%g", r.moisture_pct) + " % moisture), where " + m.candidate_a + " predicts " +
+                    fmt("%.1f", m.predicted_a_deg) + " deg and " + m.candidate_b + " " + fmt("%.1f", m.predicted_b_deg) + " deg (" +
+                    fmt("%+.1f", m.difference_deg) + " deg, z = " + fmt("%.1f", m.z) + ")";
+    if (!m.decisive) s += ": below z = 2, so not even the best proposed condition would separate them reliably";
+    return s;
 }
 
 double rmse(const std::vector<Condition>& rows, const std::vector<double>& sim) {
@@ -191,11 +229,32 @@ std::pair<double, double> likelihood_interval(const std::function<double(double)
 
 // ---- the workflow ------------------------------------------------------------------------------------------
 
-Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& rows,
+std::vector<Condition> scored_conditions(const ReposeConfig& baseline, const std::vector<Condition>& given,
+                                         std::vector<ExcludedCondition>* excluded) {
+    const double reach = reach_deg(baseline);
+    const std::vector<ExcludedCondition> out = out_of_reach(given, reach);
+    std::vector<Condition> rows;
+    for (std::size_t i = 0, e = 0; i < given.size(); ++i) {
+        if (e < out.size() && out[e].index == i) ++e;
+        else rows.push_back(given[i]);
+    }
+    if (rows.size() < 3)
+        throw std::invalid_argument("diagnose needs at least 3 measured conditions within the test's reach (got " +
+                                    std::to_string(rows.size()) + " of " + std::to_string(given.size()) + "; above " +
+                                    fmt("%.1f", reach) + " deg no run of this geometry can follow)");
+    if (excluded) *excluded = out;
+    return rows;
+}
+
+Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& given,
                    const std::vector<const Candidate*>& cands, const DiagnoseOptions& o, RunCache& cache) {
-    if (rows.size() < 3) throw std::invalid_argument("diagnose needs at least 3 measured conditions (got " + std::to_string(rows.size()) + ")");
     require(o.seeds >= 1 && o.seeds <= 100, "seeds", o.seeds, "[1, 100]");
     require(o.max_rounds >= 1 && o.max_rounds <= 5, "rounds", o.max_rounds, "[1, 5]");
+    Diagnosis d;
+    d.baseline = to_string(baseline.model);
+    d.reach_deg = reach_deg(baseline);
+    d.rows = scored_conditions(baseline, given, &d.excluded);
+    const std::vector<Condition>& rows = d.rows;
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t made0 = cache.made(), reused0 = cache.reused();
     std::vector<unsigned long> seeds;
@@ -205,15 +264,15 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
         if (std::find(soils.begin(), soils.end(), r.soil) == soils.end()) soils.push_back(r.soil);
     const std::size_t n = rows.size();
 
-    Diagnosis d;
-    d.baseline = to_string(baseline.model);
     std::vector<AddedEffect> effects;
-    Simulated current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "baseline", o.progress);
+    Simulated current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "baseline", o.progress, false, true);
+    d.baseline_warnings = baseline_warnings(current.health, current.states);
     for (int round = 1; round <= o.max_rounds; ++round) {
         DiagnosisRound R;
         R.effects = effects;
         R.before_deg = current.mean;
         R.before_sd_deg = current.sd;
+        R.before_columns = current.columns;
         R.gap_before_deg = rmse(rows, current.mean);
         const int p_now = static_cast<int>(effects.size());
         R.bic_before = bic(sse(rows, current.mean, all_rows(n)), n, p_now);
@@ -226,8 +285,10 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
         for (const Candidate* c : cands) {
             CandidateScore s;
             s.name = c->name;
-            if (std::any_of(effects.begin(), effects.end(), [&](const AddedEffect& e) { return e.candidate == c; }))
-                s.refusal = "already added";
+            const auto added = std::find_if(effects.begin(), effects.end(),
+                                            [&](const AddedEffect& e) { return effect_of(*e.candidate) == effect_of(*c); });
+            if (added != effects.end())
+                s.refusal = added->candidate == c ? "already added" : "its effect is already added, as " + added->candidate->name;
             else
                 s.refusal = c->refusal(baseline, rows);
             if (!s.refusal.empty()) {
@@ -237,7 +298,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
             for (double g : c->grid) {
                 auto with = effects;
                 with.push_back({c, g});
-                const auto m = run_model(baseline, rows, with, seeds, o.jobs, cache, c->name + " " + fmt("%g", g), o.progress, true).mean;
+                const auto m = run_model(baseline, rows, with, seeds, o.jobs, cache, c->name + " " + fmt("%g", g), o.progress, true, true).mean;
                 if (std::any_of(m.begin(), m.end(), [](double x) { return std::isnan(x); })) {
                     s.note = "runs went unstable at strength " + fmt("%g", g) + ": the search stops below it";
                     break;  // stronger effects only get worse
@@ -286,6 +347,10 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
         if (decision.named == "none" || decision.named == "ambiguous") {
             R.named_effect = decision.named;
             R.verdict = decision.reason;
+            if (decision.named == "ambiguous") {
+                R.next = find_next_measurement(baseline, rows, effects, R, seeds, o, cache);
+                R.verdict += "; " + describe(R.next);
+            }
         } else {
             auto score = [&](const std::string& name) {
                 return &*std::find_if(R.scores.begin(), R.scores.end(), [&](const CandidateScore& c) { return c.name == name; });
@@ -298,7 +363,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
             R.strength_high = best->strength_high;
             R.delta_bic = best->delta_bic;
             effects.push_back({&find_candidate(best->name), best->strength});
-            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + best->name, o.progress);
+            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + best->name, o.progress, false, true);
             R.after_deg = current.mean;
             R.gap_after_deg = rmse(rows, current.mean);
             R.verdict = best->name + " at " + fmt("%.4g", best->strength) + ": delta BIC " + fmt("%.1f", best->delta_bic) +
@@ -330,190 +395,6 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& r
     return d;
 }
 
-// ---- output ------------------------------------------------------------------------------------------------
-
-nlohmann::json to_json(const Diagnosis& d, const std::vector<Condition>& rows) {
-    using nlohmann::json;
-    auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
-    json rounds = json::array();
-    for (const auto& R : d.rounds) {
-        json scores = json::array();
-        for (const auto& s : R.scores) {
-            json j{{"name", s.name}};
-            if (!s.note.empty()) j["note"] = s.note;
-            const Candidate& candidate = find_candidate(s.name);
-            if (!s.refusal.empty()) j["refused"] = s.refusal;
-            else
-                j.update({{"strength", num(s.strength)}, {"rmse_deg", num(s.rmse_deg)}, {"bic", num(s.bic)},
-                          {"delta_bic", num(s.delta_bic)}, {"loso_rmse_deg", num(s.loso_rmse_deg)},
-                          {"strength_interval", {num(s.strength_low), num(s.strength_high)}},
-                          {"expected_separation_from_best", num(s.separation_from_best)},
-                          {"plausible_range", {candidate.plausible.low, candidate.plausible.high}},
-                          {"plausibility", to_string(plausibility(candidate, s.strength, s.strength_low, s.strength_high))},
-                          {"grid", s.grid},
-                          {"grid_deg", s.grid_deg}});
-            scores.push_back(j);
-        }
-        json trends = json::array();
-        for (const auto& t : R.trends)
-            trends.push_back({{"covariate", t.covariate}, {"slope_deg_per_unit", t.slope}, {"r2", t.r2}, {"p_value", num(t.p_value)}});
-        json effects = json::array();
-        for (const auto& e : R.effects) effects.push_back({{"name", e.candidate->name}, {"strength", e.strength}});
-        const std::size_t i = R.largest_row;
-        rounds.push_back({{"model_in", effects},
-                          {"named_effect", R.named_effect},
-                          {"indistinguishable", R.indistinguishable},
-                          {"strength", num(R.strength)},
-                          {"strength_interval", {num(R.strength_low), num(R.strength_high)}},
-                          {"delta_bic", num(R.delta_bic)},
-                          {"gap_before_deg", R.gap_before_deg},
-                          {"gap_after_deg", num(R.gap_after_deg)},
-                          {"verdict", R.verdict},
-                          {"largest_disagreement",
-                           {{"soil", rows[i].soil}, {"moisture_pct", rows[i].moisture_pct}, {"measured_deg", rows[i].angle_deg},
-                            {"simulated_deg", R.before_deg[i]}, {"residual_deg", rows[i].angle_deg - R.before_deg[i]}}},
-                          {"residual_trends", trends},
-                          {"candidates", scores},
-                          {"before_deg", R.before_deg},
-                          {"before_sd_deg", R.before_sd_deg},
-                          {"after_deg", R.after_deg}});
-    }
-    const auto& first = d.rounds.front();
-    double gap_after = first.gap_before_deg;  // after every named effect (the last confirmed model)
-    std::vector<json> named;
-    for (const auto& R : d.rounds)
-        if (names_an_effect(R)) {
-            gap_after = R.gap_after_deg;
-            named.push_back({{"name", R.named_effect}, {"strength", R.strength}});
-        }
-    return {{"baseline", d.baseline},
-            {"named_effect", first.named_effect},
-            {"strength", num(first.strength)},
-            {"strength_interval", {num(first.strength_low), num(first.strength_high)}},
-            {"gap_before_deg", first.gap_before_deg},
-            {"indistinguishable", first.indistinguishable},
-            {"gap_after_deg", num(names_an_effect(first) ? first.gap_after_deg : first.gap_before_deg)},
-            {"delta_bic", num(first.delta_bic)},
-            {"largest_disagreement", rounds.front()["largest_disagreement"]},
-            {"residual_trends", rounds.front()["residual_trends"]},
-            {"candidates", rounds.front()["candidates"]},
-            {"effects_named", named},
-            {"gap_after_all_deg", gap_after},
-            {"rounds", rounds},
-            {"wall_time_s", d.wall_time_s},
-            {"runs_made", d.runs_made},
-            {"runs_reused", d.runs_reused}};
-}
-
-void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::vector<Condition>& rows, const std::string& command) {
-    fs::create_directories(dir);
-    const nlohmann::json j = to_json(d, rows);
-    write_file_atomically(dir + "/diagnosis.json", j.dump(1) + "\n");
-
-    // per condition: measured, the baseline, after each named effect
-    std::ostringstream csv, md;
-    csv << "soil,moisture_pct,measured_deg,measured_min_deg,measured_max_deg,baseline_deg";
-    std::vector<const DiagnosisRound*> named;
-    for (const auto& R : d.rounds)
-        if (names_an_effect(R)) named.push_back(&R), csv << ",after_" << R.named_effect << "_deg";
-    csv << "\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        csv << rows[i].soil << "," << rows[i].moisture_pct << "," << rows[i].angle_deg << "," << rows[i].angle_min_deg << ","
-            << rows[i].angle_max_deg << "," << d.rounds.front().before_deg[i];
-        for (const auto* R : named) csv << "," << R->after_deg[i];
-        csv << "\n";
-    }
-    write_file_atomically(dir + "/diagnosis.csv", csv.str());
-
-    md << "# Diagnosis: what is missing from " << d.baseline << "\n\nProduced by `" << command << "`: " << d.runs_made
-       << " runs made, " << d.runs_reused << " reused, wall time " << fmt("%.0f", d.wall_time_s) << " s.\n\n"
-       << "Method (soils/src/diagnose.hpp): residual r = φ_measured − φ_simulated; each candidate's strength calibrated by "
-          "least squares on a grid of simulations (linear interpolation, GSL Brent); BIC = n ln(SSE/n) + p ln n; an effect is "
-          "named when ΔBIC ≤ −6 and its leave-one-soil-out (LOSO) RMSE is below the current model's (soils/src/naming_rule.hpp). "
-          "Rivals within 2 BIC units whose predictions differ by less than the data's noise (E = n ln(1 + D/n) < 2, "
-          "D = Σ((p_a − p_b)/σ)², σ from the seeds' sd and the measured range read as ±2σ) make the verdict ambiguous; between "
-          "rivals that predict differently the lower LOSO error decides, among those that pass −6 themselves.\n\n"
-       << candidates_table() << "\n";
-    for (std::size_t k = 0; k < d.rounds.size(); ++k) {
-        const auto& R = d.rounds[k];
-        md << "## Round " << k + 1 << "\n\nModel in: " << d.baseline;
-        for (const auto& e : R.effects) md << " + " << e.candidate->name << " (" << fmt("%.4g", e.strength) << ")";
-        const std::size_t i = R.largest_row;
-        md << ". Gap (RMSE over " << rows.size() << " conditions): **" << fmt("%.2f", R.gap_before_deg) << "°**. Largest disagreement: "
-           << rows[i].soil << " at " << fmt("%g", rows[i].moisture_pct) << " % moisture, measured " << fmt("%.1f", rows[i].angle_deg)
-           << "°, simulated " << fmt("%.1f", R.before_deg[i]) << "°.\n\n| residual against | slope [° per unit] | R² | p |\n|---|---|---|---|\n";
-        for (const auto& t : R.trends)
-            md << "| " << t.covariate << " | " << fmt("%.3g", t.slope) << " | " << fmt("%.2f", t.r2) << " | "
-               << (std::isfinite(t.p_value) ? fmt("%.2g", t.p_value) : "–") << " |\n";
-        md << "\n| candidate | strength (95 % interval) | plausible | RMSE [°] | ΔBIC | LOSO RMSE [°] | E vs the lowest BIC |\n"
-              "|---|---|---|---|---|---|---|\n";
-        for (const auto& s : R.scores) {
-            if (!s.refusal.empty()) {
-                md << "| " << s.name << " | not tried: " << s.refusal << " | | | | | |\n";
-                continue;
-            }
-            const bool is_named = s.name == R.named_effect;
-            const Candidate& c = find_candidate(s.name);
-            md << "| " << (is_named ? "**" + s.name + "**" : s.name) << " | " << fmt("%.4g", s.strength) << " ("
-               << fmt("%.3g", s.strength_low) << "–" << fmt("%.3g", s.strength_high) << ") " << c.unit << " | "
-               << fmt("%g", c.plausible.low) << "–" << fmt("%g", c.plausible.high) << ": "
-               << to_string(plausibility(c, s.strength, s.strength_low, s.strength_high)) << " | " << fmt("%.2f", s.rmse_deg) << " | " << fmt("%.1f", s.delta_bic) << " | " << fmt("%.2f", s.loso_rmse_deg)
-               << (s.note.empty() ? "" : " (" + s.note + ")") << " | " << fmt("%.1f", s.separation_from_best) << " |\n";
-        }
-        md << "\nVerdict: " << R.verdict << ".\n\n";
-    }
-    md << "## Per condition\n\n| soil | moisture [%] | measured [°] | baseline [°] |";
-    for (const auto* R : named) md << " + " << R->named_effect << " [°] |";
-    md << "\n|---|---|---|---|";
-    for (std::size_t k = 0; k < named.size(); ++k) md << "---|";
-    md << "\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        md << "| " << rows[i].soil << " | " << fmt("%g", rows[i].moisture_pct) << " | " << fmt("%.1f", rows[i].angle_deg) << " ("
-           << fmt("%.1f", rows[i].angle_min_deg) << "–" << fmt("%.1f", rows[i].angle_max_deg) << ") | "
-           << fmt("%.1f", d.rounds.front().before_deg[i]) << " |";
-        for (const auto* R : named) md << " " << fmt("%.1f", R->after_deg[i]) << " |";
-        md << "\n";
-    }
-    md << "\n![measured vs simulated](diagnosis.png)\n";
-    write_file_atomically(dir + "/diagnosis.md", md.str());
-
-    // figure: measured (with its range) and simulated per condition, before and after
-    const std::string dat = dir + "/diagnosis.dat.tmp", png = dir + "/diagnosis.png";
-    {
-        std::ofstream o(dat);
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            o << i << " \"" << rows[i].soil << " " << fmt("%g", rows[i].moisture_pct) << "%\" " << rows[i].angle_deg << " "
-              << rows[i].angle_min_deg << " " << rows[i].angle_max_deg << " " << d.rounds.front().before_deg[i];
-            for (const auto* R : named) o << " " << R->after_deg[i];
-            o << "\n";
-        }
-    }
-    {
-        std::ostringstream s;
-        s << "set terminal pngcairo size 1000,520 font 'sans,10'\nset output '" << png << ".tmp'\nset ylabel 'angle of repose [deg]'\n"
-          << "set xtics rotate by -40 noenhanced\nset key top left\nset grid ytics\nset xrange [-0.7:" << rows.size() - 0.3 << "]\n"
-          << "set title 'measured vs simulated: " << d.baseline << " before and after the named effects' noenhanced\n"
-          << "plot '" << dat << "' using 1:3:4:5:xtic(2) with yerrorbars pt 7 lc rgb '#333333' title 'measured (range)', '" << dat
-          << "' using 1:6 with linespoints pt 4 lc rgb '#c0392b' title 'baseline'";
-        const char* colours[] = {"#1f4e9a", "#2e8b57", "#8e44ad"};
-        for (std::size_t k = 0; k < named.size(); ++k)
-            s << ", '" << dat << "' using 1:" << 7 + k << " with linespoints pt 6 lc rgb '" << colours[k % 3] << "' title '+ "
-              << named[k]->named_effect << " (" << fmt("%.3g", named[k]->strength) << ")' noenhanced";
-        s << "\n";
-        draw_with_gnuplot(png, s.str(), {dat});
-    }
-}
-
-std::string candidates_table() {
-    std::ostringstream t;
-    t << "| candidate | strength: meaning | unit | range searched | plausible (yardstick; source) |\n|---|---|---|---|---|\n";
-    for (const auto& c : candidates())
-        t << "| " << c.name << " | " << c.meaning << " | " << c.unit << " | " << fmt("%g", c.grid.front()) << "–" << fmt("%g", c.grid.back())
-          << " | " << fmt("%g", c.plausible.low) << "–" << fmt("%g", c.plausible.high) << " (" << c.plausible.yardstick << "; "
-          << c.plausible.source << ") |\n";
-    return t.str();
-}
-
 // ---- synthetic data ---------------------------------------------------------------------------------------
 
 std::vector<Condition> synthesize(const ReposeConfig& baseline, std::vector<Condition> rows, const std::vector<AddedEffect>& hidden,
@@ -522,7 +403,7 @@ std::vector<Condition> synthesize(const ReposeConfig& baseline, std::vector<Cond
     require(sim_seeds >= 1 && sim_seeds <= 100, "seeds", sim_seeds, "[1, 100]");
     std::vector<unsigned long> seeds;
     for (int k = 1; k <= sim_seeds; ++k) seeds.push_back(1000 * n + k);
-    const Simulated sim = run_model(baseline, rows, hidden, seeds, jobs, cache, "synthesize", false);
+    const Simulated sim = run_model(baseline, rows, hidden, seeds, jobs, cache, "synthesize", false, false, false);
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, n);
     for (std::size_t i = 0; i < rows.size(); ++i) {

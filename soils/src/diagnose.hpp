@@ -19,11 +19,17 @@
 //   gap         RMSE over conditions of the current model, before; after, from new runs at s* (not the
 //               interpolant).
 // Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`.
+// Before any fit (diagnose_screen.hpp): conditions measured above the test's largest angle are left out of the
+// scores with the reason, a simulated column enters censored at that angle, and a baseline whose runs mostly
+// spilled or never settled is warned about. An ambiguous round proposes the measurement that would decide it
+// (next_measurement.hpp).
 // Every simulation goes through a RunCache, so rounds, candidates and calls share identical runs.
 #pragma once
 
 #include "candidates.hpp"
 #include "conditions.hpp"
+#include "diagnose_screen.hpp"
+#include "next_measurement.hpp"
 #include "run_cache.hpp"
 
 #include <nlohmann/json.hpp>
@@ -62,7 +68,8 @@ struct CandidateScore {
 
 struct DiagnosisRound {
     std::vector<AddedEffect> effects;       ///< the model going in (baseline + effects named before)
-    std::vector<double> before_deg, before_sd_deg;  ///< per row
+    std::vector<double> before_deg, before_sd_deg;  ///< per scored row
+    std::vector<int> before_columns;        ///< per scored row: seeds that left a column (censored)
     double gap_before_deg = 0, bic_before = 0;
     std::size_t largest_row = 0;            ///< the row with the largest |residual|
     std::vector<Trend> trends;
@@ -74,6 +81,7 @@ struct DiagnosisRound {
     std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
     double gap_after_deg = NAN;
     std::string verdict;                    ///< one sentence: why this effect, or why none (the stop rule)
+    NextMeasurement next;                   ///< with "ambiguous": the condition that would decide (next_measurement.hpp)
 };
 
 /// Whether the round named an effect (and added it): not "none", not "ambiguous".
@@ -89,6 +97,10 @@ struct DiagnoseOptions {
 
 struct Diagnosis {
     std::string baseline;                   ///< combination name
+    std::vector<Condition> rows;            ///< the conditions scored (the given ones less `excluded`); rounds index these
+    std::vector<ExcludedCondition> excluded;  ///< out of the test's reach, with the reason
+    double reach_deg = 0;                   ///< the test's largest angle (diagnose_screen.hpp)
+    std::vector<std::string> baseline_warnings;  ///< the baseline's runs are not valid heaps (diagnose_screen.hpp)
     std::vector<DiagnosisRound> rounds;     ///< the last has named_effect "none" unless max_rounds stopped it
     double wall_time_s = 0;
     std::size_t runs_made = 0, runs_reused = 0;
@@ -101,17 +113,22 @@ struct Diagnosis {
 std::pair<double, double> likelihood_interval(const std::function<double(double)>& sse, double best, double lo, double hi,
                                               std::size_t n);
 
+/// The conditions a diagnosis scores: `given` less those out of the baseline's reach (listed in `*excluded`, with
+/// the reason); throws std::invalid_argument when fewer than 3 are left (checked before anything is run or written).
+std::vector<Condition> scored_conditions(const ReposeConfig& baseline, const std::vector<Condition>& given,
+                                         std::vector<ExcludedCondition>* excluded = nullptr);
+
 Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& rows,
                    const std::vector<const Candidate*>& candidates, const DiagnoseOptions&, RunCache&);
 
-/// The figures as JSON: named_effect, strength, gap_before_deg, gap_after_deg, delta_bic (of the first
-/// round), largest_disagreement, candidates (first round's scores), rounds (everything), residual_trends.
-nlohmann::json to_json(const Diagnosis&, const std::vector<Condition>& rows);
+/// The figures as JSON (diagnose_output.cpp): named_effect, strength, gap_before_deg, gap_after_deg, delta_bic (of
+/// the first round), largest_disagreement, candidates (first round's scores), rounds (everything), residual_trends,
+/// excluded_conditions, baseline_warnings, censoring, next_measurement (of the last round; null unless ambiguous).
+nlohmann::json to_json(const Diagnosis&);
 
-/// diagnosis.md, diagnosis.json, diagnosis.csv (per condition: measured, before, after) and diagnosis.png
+/// diagnosis.md, diagnosis.json, diagnosis.csv (per scored condition: measured, before, after) and diagnosis.png
 /// (measured vs simulated, before and after) into `dir`, atomically.
-void write_diagnosis(const std::string& dir, const Diagnosis&, const std::vector<Condition>& rows,
-                     const std::string& command);
+void write_diagnosis(const std::string& dir, const Diagnosis&, const std::string& command);
 
 /// The candidate effects' table as Markdown (name, meaning, strength unit, range) for reports.
 std::string candidates_table();

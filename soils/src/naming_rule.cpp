@@ -1,4 +1,5 @@
 #include "naming_rule.hpp"
+#include "text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,12 +8,6 @@
 namespace soildem {
 
 namespace {
-
-std::string fmt(const char* f, double x) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, x);
-    return b;
-}
 
 constexpr double kClose = 2;  // BIC units: "not worth more than a bare mention"
 

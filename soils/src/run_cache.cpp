@@ -107,7 +107,9 @@ void RunCache::read_new_lines() {
         const auto number = [&](const char* name) { return j.contains(name) && j[name].is_number() ? j[name].get<double>() : NAN; };
         const std::string key = j["key"];
         Entry e{j["angle_deg"].is_null() ? NAN : j["angle_deg"].get<double>(), j.value("heap_state", std::string()),
-                {number("particle_steps"), number("wall_s")}};
+                {number("particle_steps"), number("wall_s")},
+                {number("spilled_fraction"), j.contains("final_settled") && j["final_settled"].is_boolean()
+                                                 ? static_cast<int>(j["final_settled"].get<bool>()) : -1}};
         const auto [it, fresh] = angle_.try_emplace(key, e);
         if (!fresh) {
             // this process's own line read back (store() keeps it already) is not a second making of the run
@@ -169,31 +171,41 @@ RunCost RunCache::cost(const std::string& key) {
     return it == angle_.end() ? RunCost{} : it->second.cost;
 }
 
-void RunCache::store(const std::string& key, double angle, const std::string& state, RunCost cost) {
+RunHealth RunCache::health(const std::string& key) {
     std::lock_guard<std::mutex> g(lock_);
-    angle_[key] = {angle, state, cost, true};
+    const auto it = angle_.find(key);
+    return it == angle_.end() ? RunHealth{} : it->second.health;
+}
+
+void RunCache::store(const std::string& key, double angle, const std::string& state, RunCost cost, RunHealth health) {
+    std::lock_guard<std::mutex> g(lock_);
+    angle_[key] = {angle, state, cost, health, true};
     ++made_;
     if (file_.empty()) return;
     if (shared_) own_lines_.insert(key);  // read back by refresh(), which only a shared journal does
     nlohmann::json line{{"key", key}, {"angle_deg", angle}, {"heap_state", state}};
     if (std::isfinite(cost.particle_steps)) line["particle_steps"] = cost.particle_steps;
     if (std::isfinite(cost.wall_s)) line["wall_s"] = cost.wall_s;
+    if (std::isfinite(health.spilled_fraction)) line["spilled_fraction"] = health.spilled_fraction;
+    if (health.settled >= 0) line["final_settled"] = health.settled == 1;
     LockedJournal(file_).append(line.dump() + "\n");  // one complete line per run, in one write: it survives a kill
 }
 
 std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache& cache, int jobs,
                              const std::function<void(std::size_t, std::size_t)>& progress, bool unstable_is_nan,
-                             std::vector<std::string>* states, std::vector<RunCost>* costs) {
+                             std::vector<std::string>* states, std::vector<RunCost>* costs, std::vector<RunHealth>* health) {
     std::vector<double> angle(configs.size(), NAN);
     std::vector<std::string> state(configs.size());
     std::vector<std::string> key(configs.size());
     std::vector<RunCost> cost(configs.size());
+    std::vector<RunHealth> fine(configs.size());
     std::vector<std::size_t> todo;
     // run i's result from the cache, if it has one; a run journalled as unstable is not a result for a caller that
     // wants the failure raised: made again
     const auto reuse = [&](std::size_t i) {
         if (!cache.find(key[i], angle[i], state[i]) || !(unstable_is_nan || std::isfinite(angle[i]))) return false;
         cost[i] = cache.cost(key[i]);
+        fine[i] = cache.health(key[i]);
         cache.count_reuse();
         return true;
     };
@@ -215,18 +227,23 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
         double a = NAN;
         std::string s = "unstable";
         RunCost rc;
+        RunHealth h;
         try {
             const ReposeResult r = run_repose(c);
             a = r.heap.angle_height_deg;
             s = to_string(r.heap.state);
             rc = {r.particle_steps_per_s * r.wall_time, r.wall_time};
+            if (r.particles_inserted > 0)
+                h.spilled_fraction = static_cast<double>(r.particles_spilled) / static_cast<double>(r.particles_inserted);
+            h.settled = r.final_settled ? 1 : 0;
         } catch (const Unstable&) {
             if (!unstable_is_nan) throw;
         }
         angle[i] = a;
         state[i] = s;
         cost[i] = rc;
-        cache.store(key[i], a, s, rc);
+        fine[i] = h;
+        cache.store(key[i], a, s, rc, h);
     };
     const auto count = [&] {
         serial([&] {
@@ -272,7 +289,9 @@ std::vector<double> simulate(const std::vector<ReposeConfig>& configs, RunCache&
         angle[i] = angle[j];
         state[i] = state[j];
         cost[i] = cost[j];
+        fine[i] = fine[j];
     }
+    if (health) *health = std::move(fine);
     if (states) *states = std::move(state);
     if (costs) *costs = std::move(cost);
     return angle;

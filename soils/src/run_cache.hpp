@@ -37,6 +37,12 @@ struct RunCost {
     }
 };
 
+/// Whether a run made a valid heap, as far as its journal line says (NaN / -1: a line written before these were).
+struct RunHealth {
+    double spilled_fraction = NAN;  ///< particles that fell off the base / particles in the filled cylinder
+    int settled = -1;               ///< 1: the final settle met its criterion; 0: it ended at its cap
+};
+
 /// Simulated angles by their full configuration (parameters and seed). Optionally backed by a JSON-lines
 /// file: runs already in it are not repeated, so an interrupted diagnosis resumes where it stopped.
 ///
@@ -69,7 +75,9 @@ public:
     bool find(const std::string& key, double& angle_deg, std::string& state);
     /// The run's cost as journalled (NaN for a line written before costs were).
     RunCost cost(const std::string& key);
-    void store(const std::string& key, double angle_deg, const std::string& state, RunCost cost = {});
+    void store(const std::string& key, double angle_deg, const std::string& state, RunCost cost = {}, RunHealth health = {});
+    /// The run's health as journalled (unknown for a line written before it was).
+    RunHealth health(const std::string& key);
     std::size_t made() const { return made_; }
     std::size_t reused() const { return reused_; }
     void count_reuse() { ++reused_; }
@@ -85,6 +93,7 @@ private:
         double angle;
         std::string state;
         RunCost cost;
+        RunHealth health;
         bool asked = false;  // by find() or store() in this process
     };
     std::map<std::string, Entry> angle_;
@@ -96,11 +105,11 @@ private:
 /// (cache; a shared cache: once between the processes sharing it, this shard's runs first). `progress(done, total)` is called after every run made here, one call at a time. A run that goes
 /// unstable (soildem::Unstable) gives NaN when `unstable_is_nan` (a candidate's strength beyond what the time
 /// step resolves), else throws. `states`, if given, receives each run's heap_state ("" when unknown); `costs`
-/// each run's cost (NaN when a journal line predates costs).
+/// each run's cost (NaN when a journal line predates costs); `health` whether each made a valid heap.
 std::vector<double> simulate(const std::vector<ReposeConfig>&, RunCache&, int jobs,
                              const std::function<void(std::size_t, std::size_t)>& progress = {},
                              bool unstable_is_nan = false, std::vector<std::string>* states = nullptr,
-                             std::vector<RunCost>* costs = nullptr);
+                             std::vector<RunCost>* costs = nullptr, std::vector<RunHealth>* health = nullptr);
 
 /// A merge (RunCache::require_complete) found runs of its plan missing from the journal.
 struct IncompleteJournal : std::runtime_error {

@@ -26,3 +26,7 @@ soildem_boost_test(TARGET test_reproduce NAME soils_reproduce SOURCE test_reprod
 # one process's outputs, each run made once, the merge's checks (~30 s; skipped without GNU parallel)
 add_test(NAME soils_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_shards.sh $<TARGET_FILE:soildem>)
 set_tests_properties(soils_shards PROPERTIES LABELS soils TIMEOUT 120 SKIP_RETURN_CODE 77)
+# What a diagnosis scores (out of reach, censored columns, baseline warnings) and the measurement it proposes (no
+# simulation)
+soildem_boost_test(TARGET test_diagnose_screen NAME soils_diagnose_screen SOURCE test_diagnose_screen.cpp LIBS soildem_soils
+                   LABEL soils TIMEOUT 30)

@@ -10,13 +10,17 @@
 //   - recover its strength within a tolerance stated per effect (a fraction of the searched range: the
 //     reduced heaps are ~6 particles tall, so one seed's angle scatters by 1-2 deg),
 //   - and shrink the gap (RMSE over conditions, from new runs) by at least half;
-// with nothing hidden it must name none; with two effects hidden it must find both in two rounds.
+// with nothing hidden it must name none; with two effects hidden it must find both in two rounds (disabled: a known
+// failure, see its case); an effect hidden
+// at an implausible strength (cementation) is named and flagged; data that cannot tell two candidates apart give "ambiguous" and
+// a next measurement that, simulated and added, lets a second diagnosis name the true one.
 // Three seeds per condition (synthesize: 1001-1003 ..., diagnose: 1-3).
 #define BOOST_TEST_MODULE diagnose
 #include <boost/test/unit_test.hpp>
 
 #include "soils/src/diagnose.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -148,7 +152,15 @@ BOOST_AUTO_TEST_CASE(hidden_wall_friction) { check_recovery("wall_friction", 1.2
 BOOST_AUTO_TEST_CASE(hidden_wall_friction_strength, *boost::unit_test::expected_failures(1)) {
     check_recovery("wall_friction", 1.2, 0.35, 14, Check::strength_only);
 }
-BOOST_AUTO_TEST_CASE(hidden_cementation) { check_recovery("cementation", 1.5, 0.35, 15); }
+// Cementation hidden at 1.5 weights, above its plausible ceiling of 1 (soils/data/PLAUSIBLE_RANGES.md): it must
+// still be named and recovered, and flagged: plausible false, and the verdict says the strength lies outside.
+BOOST_AUTO_TEST_CASE(hidden_cementation_at_an_implausible_strength) {
+    check_recovery("cementation", 1.5, 0.35, 15);
+    const Diagnosis d = run({{&find_candidate("cementation"), 1.5}}, 1, 15);  // the suite's cache: no new run
+    BOOST_TEST(find_candidate("cementation").plausible.high < 1.5);
+    BOOST_TEST(to_json(d)["plausible"] == false);
+    BOOST_TEST(d.rounds.front().verdict.find("outside the plausible") != std::string::npos, d.rounds.front().verdict);
+}
 
 BOOST_AUTO_TEST_CASE(nothing_hidden_names_none) {
     BOOST_TEST_MESSAGE("hidden none");
@@ -156,12 +168,15 @@ BOOST_AUTO_TEST_CASE(nothing_hidden_names_none) {
     BOOST_TEST(d.rounds.front().named_effect == "none");
 }
 
-// KNOWN FAILURE (issue 13: the rounds are greedy, joint refits are not built yet), kept asserting the right
-// answer. Since the 6a0f8db batch the first round names capillary cohesion (delta BIC -23.0; clay -17.0,
-// cementation -17.5, rolling -12.6): one moisture-driven attraction at k = 1.62 absorbs both hidden effects
-// (gap 20.6 -> 4.7 deg), and the second round's best, wall friction, misses the threshold (-5.8). Before it, clay
-// then rolling were named (-19.8, -16.7): one draw of the runs, not a property of the method.
-BOOST_AUTO_TEST_CASE(two_hidden_effects_found_in_two_rounds, *boost::unit_test::expected_failures(1)) {
+// KNOWN FAILURE (issue 13: the rounds are greedy; no search over pairs of effects yet), kept asserting the right
+// answer but DISABLED in CI: run it by name (test_diagnose --run_test=two_hidden_effects_found_in_two_rounds). Its
+// second round makes ~500 new runs, 44 % of this suite's, to show a failure that is already known: on 2026-12-18 the
+// first round names capillary cohesion (k = 1.39, delta BIC -29.0; cementation -18.1, clay -17.2, rolling -12.6),
+// which absorbs both hidden effects (gap 20.6 -> 2.5 deg), and the second names wall friction at the range's low end
+// (0.2, delta BIC -10.7); on top of capillary cohesion neither true effect improves the fit (both calibrate to 0).
+// Before the 6a0f8db batch, clay then rolling were named (-19.8, -16.7): one draw of the runs. The issue-13 work
+// that searches pairs of effects re-enables it.
+BOOST_AUTO_TEST_CASE(two_hidden_effects_found_in_two_rounds, *boost::unit_test::disabled()) {
     // Both effects clearly present. The rounds are greedy: the first effect named is calibrated alone and can
     // absorb part of the second (with rolling 0.15 + clay 0.7, clay took 1.55 and rolling then lowered BIC by
     // only 5.9, just short of the 6 required).
@@ -175,3 +190,42 @@ BOOST_AUTO_TEST_CASE(two_hidden_effects_found_in_two_rounds, *boost::unit_test::
     std::sort(named.begin(), named.end());
     BOOST_TEST((named == std::vector<std::string>{"clay_cohesion", "rolling_resistance"}));
 }
+
+// Data that cannot tell two candidates apart, and the measurement that can (issue 13 items 1-2). Every row has the
+// same conditions (moisture 16 %, clay 30 %, the reference walls, 4 mm spheres): rolling resistance and
+// cementation then each shift all rows alike, both reach the data's mean, and the verdict must be "ambiguous"
+// with both listed. The proposed next measurement is simulated with the hidden effect (the "experiment") and
+// added; a second diagnosis must then name the true effect. Two candidates only: with all five, one measurement
+// separates one pair and leaves the others tied, which is the honest answer but not this test's point. Identical
+// conditions share their runs, so the two diagnoses cost ~100 reduced runs.
+BOOST_AUTO_TEST_CASE(ambiguous_data_get_the_measurement_that_decides) {
+    const ReposeConfig base = reduced_baseline();
+    std::vector<Condition> rows;
+    for (const char* soil : {"sandy", "sandy", "heavy", "heavy"}) {
+        Condition c;
+        c.soil = soil;
+        c.moisture_pct = 16;
+        c.covariates = {{"clay_pct", 30}, {"wall_roughness", 1.0}, {"particle_diameter_m", 4e-3}};
+        rows.push_back(c);
+    }
+    const std::vector<AddedEffect> hidden = {{&find_candidate("rolling_resistance"), 0.2}};
+    const auto cands = parse_candidates("rolling_resistance,cementation");
+    const auto data = synthesize(base, rows, hidden, 0.3, 18, 3, 2, cache());
+    const Diagnosis first = diagnose(base, data, cands, options(1), cache());
+    const DiagnosisRound& R = first.rounds.front();
+    BOOST_TEST_MESSAGE("ambiguous case: " << R.named_effect << " | " << R.verdict);
+    BOOST_TEST_REQUIRE(R.named_effect == "ambiguous");
+    BOOST_TEST(std::count(R.indistinguishable.begin(), R.indistinguishable.end(), "rolling_resistance") == 1);
+    BOOST_TEST_REQUIRE(R.next.found);
+    BOOST_TEST(R.next.decisive, "z = " << R.next.z);
+    // the experiment: the proposed condition measured (simulated with the truth, other seeds and noise)
+    auto probe = synthesize(base, {R.next.proposal.row}, hidden, 0.3, 19, 3, 2, cache());
+    probe[0].soil = "probe";
+    auto more = data;
+    more.push_back(probe[0]);
+    const Diagnosis second = diagnose(base, more, cands, options(1), cache());
+    BOOST_TEST_MESSAGE("with " << R.next.proposal.covariate << " = " << R.next.proposal.value << ": "
+                               << second.rounds.front().named_effect << " | " << second.rounds.front().verdict);
+    BOOST_TEST(second.rounds.front().named_effect == "rolling_resistance");
+}
+
