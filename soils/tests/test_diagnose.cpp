@@ -229,3 +229,21 @@ BOOST_AUTO_TEST_CASE(ambiguous_data_get_the_measurement_that_decides) {
     BOOST_TEST(second.rounds.front().named_effect == "rolling_resistance");
 }
 
+
+// The residual's shape chooses between mappings of one effect (issue 13 item 4). DISABLED in CI (297 new runs,
+// 136 s on 2026-12-18): run it by name (test_diagnose --run_test=the_residual_chooses_the_mapping). Clay cohesion
+// hidden with its optimum mapping (w = s (clay/30 %) x e^(1-x), x = moisture/20 %) at 1.0 J/m^2 in the eight
+// conditions (moisture 8-32 %); its three mappings are tried. On 2026-12-18: the optimum mapping named at 1.185
+// (delta BIC -41.1, gap 20.6 -> 2.8 deg), clay x moisture -24.5 and clay alone -26.0 behind, expected separations 18
+// and 10 BIC units (told apart).
+BOOST_AUTO_TEST_CASE(the_residual_chooses_the_mapping, *boost::unit_test::disabled()) {
+    const ReposeConfig base = reduced_baseline();
+    const std::vector<AddedEffect> hidden = {{&find_candidate("clay_cohesion_optimum"), 1.0}};
+    const auto data = synthesize(base, conditions(), hidden, 0.3, 21, 3, 2, cache());
+    const auto cands = parse_candidates("clay_cohesion,clay_cohesion_optimum,clay_cohesion_clay_only");
+    const Diagnosis d = diagnose(base, data, cands, options(1), cache());
+    const DiagnosisRound& R = d.rounds.front();
+    BOOST_TEST_MESSAGE("mapping: " << R.named_effect << " | " << R.verdict);
+    BOOST_TEST(R.named_effect == "clay_cohesion_optimum");
+    BOOST_TEST(std::abs(R.strength - 1.0) <= 0.35, "strength " << R.strength << " vs hidden 1.0 (tolerance 35 %)");
+}
