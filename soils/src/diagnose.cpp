@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace soildem {
@@ -39,8 +40,8 @@ namespace {
 struct Simulated {
     std::vector<double> mean, sd;  // per row
     std::vector<int> columns;      // per row: seeds that left a column
-    std::vector<std::string> states;  // per run (row-major)
-    std::vector<RunHealth> health;    // per run
+    std::vector<std::string> states;  // per distinct run (identical configurations, e.g. rows whose conditions the
+    std::vector<RunHealth> health;    // model does not read, share one run: counted once)
 };
 
 /// Mean and sd over `seeds` for every row of a model. `censor`: a column scores against the row's measured angle
@@ -52,15 +53,20 @@ Simulated run_model(const ReposeConfig& base, const std::vector<Condition>& rows
     for (const auto& row : rows)
         for (unsigned long s : seeds) all.push_back(config_for(base, row, effects, s));
     Simulated out;
+    std::vector<std::string> states;
+    std::vector<RunHealth> health;
     std::vector<double> a = simulate(all, cache, jobs, show ? progress_lines("diagnose: " + label) : nullptr, unstable_is_nan,
-                                     &out.states, nullptr, &out.health);
+                                     &states, nullptr, &health);
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (seen.insert(to_json(all[i]).dump()).second) out.states.push_back(states[i]), out.health.push_back(health[i]);
     const std::size_t n = seeds.size();
     for (std::size_t r = 0; r < rows.size(); ++r) {
         int columns = 0;
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t i = r * n + k;
-            columns += is_column(out.states[i]);
-            if (censor) a[i] = scored_angle(a[i], out.states[i], rows[r].angle_deg);
+            columns += is_column(states[i]);
+            if (censor) a[i] = scored_angle(a[i], states[i], rows[r].angle_deg);
         }
         double m = 0, v = 0;
         for (std::size_t k = 0; k < n; ++k) m += a[r * n + k] / n;
@@ -227,6 +233,37 @@ std::pair<double, double> likelihood_interval(const std::function<double(double)
     return {edge(lo), edge(hi)};
 }
 
+JointRefit joint_refit(const std::vector<std::vector<double>>& grids, std::vector<double> start,
+                       const std::function<std::vector<double>(const std::vector<double>&)>& predict,
+                       const std::vector<Condition>& rows, int max_passes, double tolerance) {
+    JointRefit out;
+    const std::vector<std::size_t> use = all_rows(rows.size());
+    for (out.passes = 1; out.passes <= max_passes; ++out.passes) {
+        double moved = 0;
+        for (std::size_t e = 0; e < grids.size(); ++e) {
+            CandidateScore line;  // effect e on its grid, the others where they are
+            line.grid = grids[e];
+            for (double g : grids[e]) {
+                std::vector<double> s = start;
+                s[e] = g;
+                line.grid_deg.push_back(predict(s));
+            }
+            const double now = calibrate_strength(line, rows, use);
+            moved = std::max(moved, std::abs(now - start[e]) / (grids[e].back() - grids[e].front()));
+            start[e] = now;
+        }
+        if (moved <= tolerance) {
+            out.converged = true;
+            break;
+        }
+    }
+    out.passes = std::min(out.passes, max_passes);
+    out.strengths = start;
+    out.prediction_deg = predict(start);
+    out.rmse_deg = rmse(rows, out.prediction_deg);
+    return out;
+}
+
 // ---- the workflow ------------------------------------------------------------------------------------------
 
 std::vector<Condition> scored_conditions(const ReposeConfig& baseline, const std::vector<Condition>& given,
@@ -384,6 +421,33 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                              (where == Plausibility::outside ? ": a fit only at an implausible strength says that something "
                                                                "else is missing or that the mapping from conditions is wrong"
                                                              : "");
+        }
+        if (names_an_effect(R) && effects.size() >= 2 && o.joint) {
+            std::vector<std::vector<double>> grids;
+            std::vector<double> start;
+            for (const AddedEffect& e : effects) grids.push_back(e.candidate->grid), start.push_back(e.strength);
+            const auto predict = [&](const std::vector<double>& s) {
+                auto with = effects;
+                for (std::size_t k = 0; k < with.size(); ++k) with[k].strength = s[k];
+                return run_model(baseline, rows, with, seeds, o.jobs, cache, "joint refit", o.progress, true, true).mean;
+            };
+            const JointRefit J = joint_refit(grids, start, predict, rows);
+            std::string moved;
+            std::vector<AddedEffect> kept;
+            for (std::size_t k = 0; k < effects.size(); ++k) {
+                moved += (k ? ", " : "") + effects[k].candidate->name + " " + fmt("%.3g", effects[k].strength) + " -> " + fmt("%.3g", J.strengths[k]);
+                if (J.strengths[k] == 0 && grids[k].front() == 0) moved += " (dropped: the joint fit needs none of it)";
+                else kept.push_back({effects[k].candidate, J.strengths[k]});
+            }
+            effects = kept;
+            R.joint = effects;
+            R.joint_passes = J.passes;
+            // the model going on: the refitted one (the last pass's runs, from the cache; new runs if an effect was dropped)
+            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "joint refit", o.progress, false, true);
+            R.joint_after_deg = current.mean;
+            R.gap_joint_deg = rmse(rows, current.mean);
+            R.verdict += "; joint refit of all named strengths (" + std::to_string(J.passes) + (J.converged ? " passes" : " passes, not converged") +
+                         "): " + moved + ", gap " + fmt("%.2f", R.gap_joint_deg) + " deg";
         }
         const bool stop = R.named_effect == "none" || R.named_effect == "ambiguous";
         d.rounds.push_back(std::move(R));

@@ -18,7 +18,9 @@
 //               LOSO error decides, among those that pass the threshold themselves; otherwise "none";
 //   gap         RMSE over conditions of the current model, before; after, from new runs at s* (not the
 //               interpolant).
-// Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`.
+// Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`; from the
+// second named effect on, all named strengths are refitted together (joint_refit) before the next round, and an
+// effect the joint fit sets to zero is dropped (the evidence for it was another effect's).
 // Before any fit (diagnose_screen.hpp): conditions measured above the test's largest angle are left out of the
 // scores with the reason, a simulated column enters censored at that angle, and a baseline whose runs mostly
 // spilled or never settled is warned about. An ambiguous round proposes the measurement that would decide it
@@ -80,6 +82,12 @@ struct DiagnosisRound {
     double strength_low = NAN, strength_high = NAN;  ///< the named strength's 95 % likelihood interval
     std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
     double gap_after_deg = NAN;
+    /// With a second or later named effect and DiagnoseOptions::joint: every named strength refitted together
+    /// (joint_refit), the model going on is the refitted one, and an effect refitted to its grid's zero is dropped.
+    std::vector<AddedEffect> joint;         ///< the effects after the joint refit (empty: none was made)
+    int joint_passes = 0;
+    std::vector<double> joint_after_deg;    ///< per row, at the joint strengths
+    double gap_joint_deg = NAN;
     std::string verdict;                    ///< one sentence: why this effect, or why none (the stop rule)
     NextMeasurement next;                   ///< with "ambiguous": the condition that would decide (next_measurement.hpp)
 };
@@ -92,6 +100,7 @@ struct DiagnoseOptions {
     int jobs = 2;
     int max_rounds = 2;
     double bic_threshold = -6;  ///< name an effect only when delta_bic <= this
+    bool joint = true;          ///< refit all named strengths together once a round names a second effect
     bool progress = true;
 };
 
@@ -117,6 +126,23 @@ std::pair<double, double> likelihood_interval(const std::function<double(double)
 /// the reason); throws std::invalid_argument when fewer than 3 are left (checked before anything is run or written).
 std::vector<Condition> scored_conditions(const ReposeConfig& baseline, const std::vector<Condition>& given,
                                          std::vector<ExcludedCondition>* excluded = nullptr);
+
+/// A joint refit of several effects' strengths (issue 13 item 5): coordinate descent, each effect in turn
+/// recalibrated on its grid (predictions from `predict` at that grid point with the others at their current
+/// strengths; the same interpolation and minimiser as a single candidate's), passes until no strength moves by more
+/// than `tolerance` of its grid's range or `max_passes` is reached. `predict(strengths)`: per row. For SSE
+/// surfaces linear in each strength the descent converges to the joint least squares; each pass costs the sum of
+/// the grids' sizes in calls to `predict`.
+struct JointRefit {
+    std::vector<double> strengths;  ///< per effect, after the last pass
+    int passes = 0;
+    bool converged = false;
+    std::vector<double> prediction_deg;  ///< predict(strengths), per row
+    double rmse_deg = NAN;
+};
+JointRefit joint_refit(const std::vector<std::vector<double>>& grids, std::vector<double> start,
+                       const std::function<std::vector<double>(const std::vector<double>&)>& predict,
+                       const std::vector<Condition>& rows, int max_passes = 3, double tolerance = 0.02);
 
 Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& rows,
                    const std::vector<const Candidate*>& candidates, const DiagnoseOptions&, RunCache&);

@@ -28,6 +28,12 @@ nlohmann::json next_json(const NextMeasurement& m) {
             {"decisive", m.decisive}, {"predicted_deg", predicted}};
 }
 
+nlohmann::json effects_json(const std::vector<AddedEffect>& effects) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& e : effects) j.push_back({{"name", e.candidate->name}, {"strength", e.strength}});
+    return j;
+}
+
 /// The point estimate inside the candidate's plausible range (the interval's place: `plausibility`).
 bool plausible(const std::string& candidate, double strength) {
     return plausibility(find_candidate(candidate), strength, NAN, NAN) == Plausibility::inside;
@@ -66,8 +72,7 @@ nlohmann::json to_json(const Diagnosis& d) {
         json trends = json::array();
         for (const auto& t : R.trends)
             trends.push_back({{"covariate", t.covariate}, {"slope_deg_per_unit", t.slope}, {"r2", t.r2}, {"p_value", num(t.p_value)}});
-        json effects = json::array();
-        for (const auto& e : R.effects) effects.push_back({{"name", e.candidate->name}, {"strength", e.strength}});
+        const json effects = effects_json(R.effects);
         const std::size_t i = R.largest_row;
         rounds.push_back({{"model_in", effects},
                           {"named_effect", R.named_effect},
@@ -88,15 +93,18 @@ nlohmann::json to_json(const Diagnosis& d) {
                           {"before_sd_deg", R.before_sd_deg},
                           {"before_columns", R.before_columns},
                           {"after_deg", R.after_deg},
-                          {"next_measurement", next_json(R.next)}});
+                          {"next_measurement", next_json(R.next)},
+                          {"joint_refit", R.joint_passes == 0 ? json(nullptr) : json{{"effects", effects_json(R.joint)}, {"passes", R.joint_passes},
+                                                                                      {"gap_deg", num(R.gap_joint_deg)}, {"after_deg", R.joint_after_deg}}}});
     }
     const auto& first = d.rounds.front();
     double gap_after = first.gap_before_deg;  // after every named effect (the last confirmed model)
-    std::vector<json> named;
+    std::vector<json> named;  // the model at the end: each round's named effect, as the last joint refit left them
     for (const auto& R : d.rounds)
         if (names_an_effect(R)) {
-            gap_after = R.gap_after_deg;
-            named.push_back({{"name", R.named_effect}, {"strength", R.strength}});
+            gap_after = R.joint_passes > 0 ? R.gap_joint_deg : R.gap_after_deg;
+            if (R.joint_passes > 0) named = effects_json(R.joint).get<std::vector<json>>();
+            else named.push_back({{"name", R.named_effect}, {"strength", R.strength}});
         }
     json excluded = json::array();
     for (const auto& e : d.excluded)

@@ -10,8 +10,8 @@
 //   - recover its strength within a tolerance stated per effect (a fraction of the searched range: the
 //     reduced heaps are ~6 particles tall, so one seed's angle scatters by 1-2 deg),
 //   - and shrink the gap (RMSE over conditions, from new runs) by at least half;
-// with nothing hidden it must name none; with two effects hidden it must find both in two rounds (disabled: a known
-// failure, see its case); an effect hidden
+// with nothing hidden it must name none; with two effects hidden it must find both, strengths from the joint refit
+// (by name only, beyond CI's budget); an effect hidden
 // at an implausible strength (cementation) is named and flagged; data that cannot tell two candidates apart give "ambiguous" and
 // a next measurement that, simulated and added, lets a second diagnosis name the true one.
 // Three seeds per condition (synthesize: 1001-1003 ..., diagnose: 1-3).
@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 using namespace soildem;
@@ -168,27 +169,27 @@ BOOST_AUTO_TEST_CASE(nothing_hidden_names_none) {
     BOOST_TEST(d.rounds.front().named_effect == "none");
 }
 
-// KNOWN FAILURE (issue 13: the rounds are greedy; no search over pairs of effects yet), kept asserting the right
-// answer but DISABLED in CI: run it by name (test_diagnose --run_test=two_hidden_effects_found_in_two_rounds). Its
-// second round makes ~500 new runs, 44 % of this suite's, to show a failure that is already known: on 2026-12-18 the
-// first round names capillary cohesion (k = 1.39, delta BIC -29.0; cementation -18.1, clay -17.2, rolling -12.6),
-// which absorbs both hidden effects (gap 20.6 -> 2.5 deg), and the second names wall friction at the range's low end
-// (0.2, delta BIC -10.7); on top of capillary cohesion neither true effect improves the fit (both calibrate to 0).
-// Before the 6a0f8db batch, clay then rolling were named (-19.8, -16.7): one draw of the runs. The issue-13 work
-// that searches pairs of effects re-enables it.
-BOOST_AUTO_TEST_CASE(two_hidden_effects_found_in_two_rounds, *boost::unit_test::disabled()) {
-    // Both effects clearly present. The rounds are greedy: the first effect named is calibrated alone and can
-    // absorb part of the second (with rolling 0.15 + clay 0.7, clay took 1.55 and rolling then lowered BIC by
-    // only 5.9, just short of the 6 required).
-    BOOST_TEST_MESSAGE("hidden rolling_resistance 0.25 + clay_cohesion 0.5");
+// Two hidden effects, the issue-13 case: rolling resistance 0.15 + clay cohesion 0.7, both to be found, their
+// strengths within 35 % after the joint refit. A KNOWN FAILURE, DISABLED in CI (≈ 500 new runs, 5 min: more than the
+// suite's other cases together); run it by name (test_diagnose --run_test=two_hidden_effects_found_with_a_joint_refit).
+// On 2026-12-18 the first round names capillary cohesion alone (k = 1.20, delta BIC -28.5), which fits these eight
+// conditions to 1.04 deg RMSE (from 18.4), and the second round's best (rolling, -2.1) has nothing left to explain,
+// so no second effect is named and no joint refit is made: one effect explains both here, and only a search over
+// pairs of candidates (each pair jointly refitted from its single fits) could prefer the true pair.
+BOOST_AUTO_TEST_CASE(two_hidden_effects_found_with_a_joint_refit, *boost::unit_test::disabled()) {
+    BOOST_TEST_MESSAGE("hidden rolling_resistance 0.15 + clay_cohesion 0.7");
     const Diagnosis d =
-        run({{&find_candidate("rolling_resistance"), 0.25}, {&find_candidate("clay_cohesion"), 0.5}}, 2, 17);
+        run({{&find_candidate("rolling_resistance"), 0.15}, {&find_candidate("clay_cohesion"), 0.7}}, 2, 17);
     BOOST_TEST_REQUIRE(d.rounds.size() >= 2u);
-    std::vector<std::string> named;
-    for (const auto& R : d.rounds)
-        if (names_an_effect(R)) named.push_back(R.named_effect);
-    std::sort(named.begin(), named.end());
-    BOOST_TEST((named == std::vector<std::string>{"clay_cohesion", "rolling_resistance"}));
+    const DiagnosisRound& last = d.rounds.back();
+    BOOST_TEST_MESSAGE("joint: passes " << last.joint_passes << " gap " << last.gap_joint_deg);
+    std::map<std::string, double> found;
+    for (const AddedEffect& e : last.joint) found[e.candidate->name] = e.strength;
+    BOOST_TEST_REQUIRE(found.size() == 2u);
+    BOOST_TEST(found.count("rolling_resistance") == 1u);
+    BOOST_TEST(found.count("clay_cohesion") == 1u);
+    BOOST_TEST(std::abs(found["rolling_resistance"] - 0.15) <= 0.35 * 0.15, "rolling " << found["rolling_resistance"]);
+    BOOST_TEST(std::abs(found["clay_cohesion"] - 0.7) <= 0.35 * 0.7, "clay " << found["clay_cohesion"]);
 }
 
 // Data that cannot tell two candidates apart, and the measurement that can (issue 13 items 1-2). Every row has the

@@ -1,10 +1,12 @@
-// What a diagnosis scores, the measurement it proposes and the candidates' alternative mappings, case by case on
-// hand-made numbers (no simulation): soils/src/diagnose_screen.hpp, next_measurement.hpp, candidates.hpp. Each expected value is worked out in the
+// What a diagnosis scores, the measurement it proposes, the candidates' alternative mappings and the joint refit,
+// case by case on hand-made numbers (no simulation): soils/src/diagnose_screen.hpp, next_measurement.hpp,
+// candidates.hpp, diagnose.hpp (joint_refit on an analytic response). Each expected value is worked out in the
 // comment beside it.
 #define BOOST_TEST_MODULE diagnose_screen
 #include <boost/test/unit_test.hpp>
 
 #include "soils/src/candidates.hpp"
+#include "soils/src/diagnose.hpp"
 #include "soils/src/diagnose_screen.hpp"
 #include "soils/src/next_measurement.hpp"
 
@@ -158,4 +160,62 @@ BOOST_AUTO_TEST_CASE(alternative_mappings_of_clay_cohesion) {
     // their plausible ceilings: Bo = 3.46 s f <= 10 at the largest f over Table 4 (PLAUSIBLE_RANGES.md)
     BOOST_TEST(10 / (3.46 * 1.75 * 1.1 * std::exp(-0.1)) >= find_candidate("clay_cohesion_optimum").plausible.high);
     BOOST_TEST(10 / (3.46 * 1.75) >= find_candidate("clay_cohesion_clay_only").plausible.high);
+}
+
+namespace {
+// A response linear in two strengths, p_i = 10 + 3 s1 x_i + 2 s2: linear interpolation on any grid is exact, so the
+// joint refit must find the joint least squares, here the strengths the "measurements" were made with.
+struct Linear {
+    std::vector<double> x;
+    std::vector<double> operator()(const std::vector<double>& s) const {
+        std::vector<double> p;
+        for (double xi : x) p.push_back(10 + 3 * s[0] * xi + 2 * s[1]);
+        return p;
+    }
+};
+std::vector<Condition> measured_by(const Linear& f, double s1, double s2) {
+    std::vector<Condition> rows;
+    for (double a : f({s1, s2})) rows.push_back(row("s", 10, a, a - 0.5, a + 0.5));
+    return rows;
+}
+const std::vector<std::vector<double>> kGrids = {{0, 0.25, 0.5, 1}, {0, 0.5, 1, 2}};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(joint_refit_finds_the_joint_least_squares) {
+    // x = 0..5: the two directions correlate (cos 0.83), so each pass leaves 0.68 of the error; a greedy start
+    // (s1 = 0.8 took part of s2's effect, s2 = 0) reaches (0.5, 1.0) to 1e-6 in a few dozen passes
+    const Linear f{{0, 1, 2, 3, 4, 5}};
+    const auto rows = measured_by(f, 0.5, 1.0);
+    const JointRefit j = joint_refit(kGrids, {0.8, 0}, f, rows, 200, 1e-9);
+    BOOST_TEST(j.converged);
+    BOOST_TEST(j.strengths[0] == 0.5, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(j.strengths[1] == 1.0, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(j.rmse_deg < 1e-5);
+    // the default three passes move every strength towards the truth and lower the misfit from the start's
+    const JointRefit three = joint_refit(kGrids, {0.8, 0}, f, rows);
+    BOOST_TEST(three.passes == 3);
+    BOOST_TEST(std::abs(three.strengths[0] - 0.5) < 0.3);
+    BOOST_TEST(std::abs(three.strengths[1] - 1.0) < 1.0);
+    double start = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) start += std::pow(rows[i].angle_deg - f({0.8, 0})[i], 2);
+    BOOST_TEST(three.rmse_deg < std::sqrt(start / rows.size()));
+}
+
+BOOST_AUTO_TEST_CASE(joint_refit_of_orthogonal_effects_takes_one_pass) {
+    // x centred (-2.5..2.5): the directions are orthogonal, the first pass is exact and the second moves nothing
+    const Linear f{{-2.5, -1.5, -0.5, 0.5, 1.5, 2.5}};
+    const auto rows = measured_by(f, 0.5, 1.0);
+    const JointRefit j = joint_refit(kGrids, {0.8, 0}, f, rows, 10, 1e-6);
+    BOOST_TEST(j.converged);
+    BOOST_TEST(j.passes == 2);
+    BOOST_TEST(j.strengths[0] == 0.5, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(j.strengths[1] == 1.0, boost::test_tools::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_CASE(joint_refit_stays_on_the_grids) {
+    // data made with s2 = 3, beyond its grid's end 2: s2 stops at 2, s1 then takes what it can of the rest
+    const Linear f{{-2.5, -1.5, -0.5, 0.5, 1.5, 2.5}};
+    const JointRefit j = joint_refit(kGrids, {0.5, 1}, f, measured_by(f, 0.5, 3.0), 10, 1e-6);
+    BOOST_TEST(j.strengths[1] == 2.0);
+    BOOST_TEST(j.strengths[0] == 0.5, boost::test_tools::tolerance(1e-6));  // orthogonal: unaffected
 }
