@@ -241,13 +241,15 @@ JointRefit joint_refit(const std::vector<std::vector<double>>& grids, std::vecto
     for (out.passes = 1; out.passes <= max_passes; ++out.passes) {
         double moved = 0;
         for (std::size_t e = 0; e < grids.size(); ++e) {
-            CandidateScore line;  // effect e on its grid, the others where they are
-            line.grid = grids[e];
+            CandidateScore line;  // effect e on its grid, the others where they are; a point with unstable runs left out
             for (double g : grids[e]) {
                 std::vector<double> s = start;
                 s[e] = g;
-                line.grid_deg.push_back(predict(s));
+                const std::vector<double> p = predict(s);
+                if (std::all_of(p.begin(), p.end(), [](double x) { return std::isfinite(x); }))
+                    line.grid.push_back(g), line.grid_deg.push_back(p);
             }
+            if (line.grid.size() < 2) continue;  // nothing to fit on: the strength stays
             const double now = calibrate_strength(line, rows, use);
             moved = std::max(moved, std::abs(now - start[e]) / (grids[e].back() - grids[e].front()));
             start[e] = now;
@@ -289,6 +291,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
     require(o.max_rounds >= 1 && o.max_rounds <= 5, "rounds", o.max_rounds, "[1, 5]");
     Diagnosis d;
     d.baseline = to_string(baseline.model);
+    d.bic_threshold = o.bic_threshold;
     d.reach_deg = reach_deg(baseline);
     d.rows = scored_conditions(baseline, given, &d.excluded);
     const std::vector<Condition>& rows = d.rows;

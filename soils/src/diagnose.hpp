@@ -22,8 +22,8 @@
 // second named effect on, all named strengths are refitted together (joint_refit) before the next round, and an
 // effect the joint fit sets to zero is dropped (the evidence for it was another effect's).
 // Before any fit (diagnose_screen.hpp): conditions measured above the test's largest angle are left out of the
-// scores with the reason, a simulated column enters censored at that angle, and a baseline whose runs mostly
-// spilled or never settled is warned about. An ambiguous round proposes the measurement that would decide it
+// scores with the reason, a simulated column enters right-censored at its own angle (the means in before_deg,
+// after_deg are these scored means), and a baseline whose runs mostly spilled or never settled is warned about. An ambiguous round proposes the measurement that would decide it
 // (next_measurement.hpp).
 // Every simulation goes through a RunCache, so rounds, candidates and calls share identical runs.
 #pragma once
@@ -109,6 +109,7 @@ struct Diagnosis {
     std::vector<Condition> rows;            ///< the conditions scored (the given ones less `excluded`); rounds index these
     std::vector<ExcludedCondition> excluded;  ///< out of the test's reach, with the reason
     double reach_deg = 0;                   ///< the test's largest angle (diagnose_screen.hpp)
+    double bic_threshold = -6;              ///< DiagnoseOptions::bic_threshold it was made with
     std::vector<std::string> baseline_warnings;  ///< the baseline's runs are not valid heaps (diagnose_screen.hpp)
     std::vector<DiagnosisRound> rounds;     ///< the last has named_effect "none" unless max_rounds stopped it
     double wall_time_s = 0;
@@ -129,8 +130,9 @@ std::vector<Condition> scored_conditions(const ReposeConfig& baseline, const std
 
 /// A joint refit of several effects' strengths (issue 13 item 5): coordinate descent, each effect in turn
 /// recalibrated on its grid (predictions from `predict` at that grid point with the others at their current
-/// strengths; the same interpolation and minimiser as a single candidate's), passes until no strength moves by more
-/// than `tolerance` of its grid's range or `max_passes` is reached. `predict(strengths)`: per row. For SSE
+/// strengths; the same interpolation and minimiser as a single candidate's; grid points whose runs went unstable
+/// (NaN) are left out, and an effect with fewer than two points left keeps its strength), passes until no
+/// strength moves by more than `tolerance` of its grid's range or `max_passes` is reached. `predict(strengths)`: per row. For SSE
 /// surfaces linear in each strength the descent converges to the joint least squares; each pass costs the sum of
 /// the grids' sizes in calls to `predict`.
 struct JointRefit {

@@ -145,13 +145,18 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
     std::ostringstream csv, md;
     csv << "soil,moisture_pct,measured_deg,measured_min_deg,measured_max_deg,baseline_deg";
     std::vector<const DiagnosisRound*> named;
-    for (const auto& R : d.rounds)
+    const DiagnosisRound* joint = nullptr;  // the last joint refit: the model the diagnosis ends with
+    for (const auto& R : d.rounds) {
         if (names_an_effect(R)) named.push_back(&R), csv << ",after_" << R.named_effect << "_deg";
+        if (R.joint_passes > 0) joint = &R;
+    }
+    if (joint) csv << ",after_joint_refit_deg";
     csv << "\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         csv << rows[i].soil << "," << rows[i].moisture_pct << "," << rows[i].angle_deg << "," << rows[i].angle_min_deg << ","
             << rows[i].angle_max_deg << "," << d.rounds.front().before_deg[i];
         for (const auto* R : named) csv << "," << R->after_deg[i];
+        if (joint) csv << "," << joint->joint_after_deg[i];
         csv << "\n";
     }
     write_file_atomically(dir + "/diagnosis.csv", csv.str());
@@ -160,10 +165,10 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
        << " runs made, " << d.runs_reused << " reused, wall time " << fmt("%.0f", d.wall_time_s) << " s.\n\n"
        << "Method (soils/src/diagnose.hpp): residual r = φ_measured − φ_simulated; each candidate's strength calibrated by "
           "least squares on a grid of simulations (linear interpolation, GSL Brent); BIC = n ln(SSE/n) + p ln n; an effect is "
-          "named when ΔBIC ≤ −6 and its leave-one-soil-out (LOSO) RMSE is below the current model's (soils/src/naming_rule.hpp). "
+          "named when ΔBIC ≤ " << fmt("%g", d.bic_threshold) << " and its leave-one-soil-out (LOSO) RMSE is below the current model's (soils/src/naming_rule.hpp). "
           "Rivals within 2 BIC units whose predictions differ by less than the data's noise (E = n ln(1 + D/n) < 2, "
           "D = Σ((p_a − p_b)/σ)², σ from the seeds' sd and the measured range read as ±2σ) make the verdict ambiguous; between "
-          "rivals that predict differently the lower LOSO error decides, among those that pass −6 themselves.\n\n"
+          "rivals that predict differently the lower LOSO error decides, among those that pass " << fmt("%g", d.bic_threshold) << " themselves.\n\n"
        << candidates_table() << "\n";
     md << "## What was scored\n\n" << rows.size() << " of " << rows.size() + d.excluded.size()
        << " measured conditions (the test shows at most " << fmt("%.1f", d.reach_deg) << "°). Censoring: " << kCensoring << ".\n\n";
@@ -211,8 +216,9 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
     }
     md << "## Per condition\n\n| soil | moisture [%] | measured [°] | baseline [°] |";
     for (const auto* R : named) md << " + " << R->named_effect << " [°] |";
+    if (joint) md << " joint refit [°] |";
     md << "\n|---|---|---|---|";
-    for (std::size_t k = 0; k < named.size(); ++k) md << "---|";
+    for (std::size_t k = 0; k < named.size() + (joint ? 1 : 0); ++k) md << "---|";
     md << "\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         md << "| " << rows[i].soil << " | " << fmt("%g", rows[i].moisture_pct) << " | " << fmt("%.1f", rows[i].angle_deg) << " ("
@@ -220,6 +226,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
            << fmt("%.1f", d.rounds.front().before_deg[i])
            << (d.rounds.front().before_columns[i] > 0 ? " (" + std::to_string(d.rounds.front().before_columns[i]) + " columns)" : "") << " |";
         for (const auto* R : named) md << " " << fmt("%.1f", R->after_deg[i]) << " |";
+        if (joint) md << " " << fmt("%.1f", joint->joint_after_deg[i]) << " |";
         md << "\n";
     }
     md << "\n![measured vs simulated](diagnosis.png)\n";
@@ -233,6 +240,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
             o << i << " \"" << rows[i].soil << " " << fmt("%g", rows[i].moisture_pct) << "%\" " << rows[i].angle_deg << " "
               << rows[i].angle_min_deg << " " << rows[i].angle_max_deg << " " << d.rounds.front().before_deg[i];
             for (const auto* R : named) o << " " << R->after_deg[i];
+            if (joint) o << " " << joint->joint_after_deg[i];
             o << "\n";
         }
     }
@@ -247,6 +255,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
         for (std::size_t k = 0; k < named.size(); ++k)
             s << ", '" << dat << "' using 1:" << 7 + k << " with linespoints pt 6 lc rgb '" << colours[k % 3] << "' title '+ "
               << named[k]->named_effect << " (" << fmt("%.3g", named[k]->strength) << ")' noenhanced";
+        if (joint) s << ", '" << dat << "' using 1:" << 7 + named.size() << " with linespoints pt 8 lc rgb '#d35400' title 'joint refit'";
         s << "\n";
         draw_with_gnuplot(png, s.str(), {dat});
     }

@@ -18,8 +18,10 @@ std::vector<ExcludedCondition> out_of_reach(const std::vector<Condition>& rows, 
         const Condition& r = rows[i];
         const double low = std::isfinite(r.angle_min_deg) ? std::min(r.angle_min_deg, r.angle_deg) : r.angle_deg;
         if (!(low > reach)) continue;
-        out.push_back({i, r, "measured " + fmt("%.1f", r.angle_min_deg) + "–" + fmt("%.1f", r.angle_max_deg) +
-                              "° lies above " + fmt("%.1f", reach) +
+        const std::string measured = std::isfinite(r.angle_min_deg) && std::isfinite(r.angle_max_deg)
+                                         ? fmt("%.1f", r.angle_min_deg) + "–" + fmt("%.1f", r.angle_max_deg)
+                                         : fmt("%.1f", r.angle_deg);
+        out.push_back({i, r, "measured " + measured + "° lies above " + fmt("%.1f", reach) +
                               "°, the most this test can show (a column standing at the fill's height: atan(2 H_fill / D_base))"});
     }
     return out;

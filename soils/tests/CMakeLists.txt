@@ -29,4 +29,4 @@ set_tests_properties(soils_shards PROPERTIES LABELS soils TIMEOUT 120 SKIP_RETUR
 # What a diagnosis scores (out of reach, censored columns, baseline warnings) and the measurement it proposes (no
 # simulation)
 soildem_boost_test(TARGET test_diagnose_screen NAME soils_diagnose_screen SOURCE test_diagnose_screen.cpp LIBS soildem_soils
-                   LABEL soils TIMEOUT 30)
+                   DEFINES SOILDEM_SOILS_DIR="${CMAKE_SOURCE_DIR}/soils" LABEL soils TIMEOUT 30)

@@ -158,7 +158,6 @@ BOOST_AUTO_TEST_CASE(hidden_wall_friction_strength, *boost::unit_test::expected_
 BOOST_AUTO_TEST_CASE(hidden_cementation_at_an_implausible_strength) {
     check_recovery("cementation", 1.5, 0.35, 15);
     const Diagnosis d = run({{&find_candidate("cementation"), 1.5}}, 1, 15);  // the suite's cache: no new run
-    BOOST_TEST(find_candidate("cementation").plausible.high < 1.5);
     BOOST_TEST(to_json(d)["plausible"] == false);
     BOOST_TEST(d.rounds.front().verdict.find("outside the plausible") != std::string::npos, d.rounds.front().verdict);
 }
@@ -217,6 +216,7 @@ BOOST_AUTO_TEST_CASE(ambiguous_data_get_the_measurement_that_decides) {
     BOOST_TEST_MESSAGE("ambiguous case: " << R.named_effect << " | " << R.verdict);
     BOOST_TEST_REQUIRE(R.named_effect == "ambiguous");
     BOOST_TEST(std::count(R.indistinguishable.begin(), R.indistinguishable.end(), "rolling_resistance") == 1);
+    BOOST_TEST(std::count(R.indistinguishable.begin(), R.indistinguishable.end(), "cementation") == 1);
     BOOST_TEST_REQUIRE(R.next.found);
     BOOST_TEST(R.next.decisive, "z = " << R.next.z);
     // the experiment: the proposed condition measured (simulated with the truth, other seeds and noise)

@@ -33,16 +33,21 @@ BOOST_AUTO_TEST_CASE(reach_is_the_standing_fill) {
 }
 
 BOOST_AUTO_TEST_CASE(only_a_range_wholly_above_the_reach_is_left_out) {
-    // Table 4's heavy loam at 28.5 %: 58.8 (56.5-61.1) deg, wholly above 42.7: out. A range straddling the reach
+    // Table 4's heavy loam at 28.5 %: 58.8 (57.5-60.3) deg, wholly above 42.7: out. A range straddling the reach
     // (41-44) stays, and so does one below.
-    const std::vector<Condition> rows = {row("heavy loam", 28.5, 58.8, 56.5, 61.1), row("loam", 20, 42.5, 41, 44),
+    const std::vector<Condition> rows = {row("heavy loam", 28.5, 58.8, 57.5, 60.3), row("loam", 20, 42.5, 41, 44),
                                          row("sandy loam", 10, 15.1, 14, 16)};
     const auto out = out_of_reach(rows, 42.709);
     BOOST_TEST_REQUIRE(out.size() == 1u);
     BOOST_TEST(out[0].index == 0u);
     BOOST_TEST(out[0].row.soil == "heavy loam");
     BOOST_TEST(out[0].reason.find("42.7") != std::string::npos);
-    BOOST_TEST(out[0].reason.find("56.5") != std::string::npos);
+    BOOST_TEST(out[0].reason.find("57.5–60.3") != std::string::npos);
+    // without a range, the angle itself decides and is what the reason names
+    const auto bare = out_of_reach({row("x", 10, 50, NAN, NAN)}, 42.709);
+    BOOST_TEST_REQUIRE(bare.size() == 1u);
+    BOOST_TEST(bare[0].reason.find("measured 50.0°") != std::string::npos, bare[0].reason);
+    BOOST_TEST(bare[0].reason.find("nan") == std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(a_column_is_right_censored_at_its_own_angle) {
@@ -157,9 +162,16 @@ BOOST_AUTO_TEST_CASE(alternative_mappings_of_clay_cohesion) {
     BOOST_TEST(effect_of(find_candidate("clay_cohesion")) == "clay_cohesion");
     BOOST_TEST(parse_candidates("all").size() == 5u);
     BOOST_TEST(parse_candidates("all+mappings").size() == 7u);
-    // their plausible ceilings: Bo = 3.46 s f <= 10 at the largest f over Table 4 (PLAUSIBLE_RANGES.md)
-    BOOST_TEST(10 / (3.46 * 1.75 * 1.1 * std::exp(-0.1)) >= find_candidate("clay_cohesion_optimum").plausible.high);
-    BOOST_TEST(10 / (3.46 * 1.75) >= find_candidate("clay_cohesion_clay_only").plausible.high);
+    // their plausible ceilings: Bo = 3.46 s f <= 10 at the largest f over Table 4's conditions (PLAUSIBLE_RANGES.md),
+    // f from the mappings themselves; each ceiling is that bound to two significant figures (within 5 %: clay
+    // cohesion's 1.16 is written 1.2, the mappings' 1.66 and 1.65 are written 1.65)
+    const auto table4 = read_conditions(SOILDEM_SOILS_DIR "/data/table4_conditions.csv");
+    for (const char* name : {"clay_cohesion", "clay_cohesion_optimum", "clay_cohesion_clay_only"}) {
+        double f = 0;
+        for (const auto& c : table4) f = std::max(f, w(name, c));  // w at s = 1 is f
+        const double bound = 10 / (3.46 * f), ceiling = find_candidate(name).plausible.high;
+        BOOST_TEST(std::abs(ceiling - bound) <= 0.05 * bound, name << ": " << ceiling << " vs " << bound);
+    }
 }
 
 namespace {
@@ -191,18 +203,44 @@ BOOST_AUTO_TEST_CASE(joint_refit_finds_the_joint_least_squares) {
     BOOST_TEST(j.strengths[0] == 0.5, boost::test_tools::tolerance(1e-6));
     BOOST_TEST(j.strengths[1] == 1.0, boost::test_tools::tolerance(1e-6));
     BOOST_TEST(j.rmse_deg < 1e-5);
-    // the default three passes move every strength towards the truth and lower the misfit from the start's
+    // three passes (the default) land where exact coordinate descent does after three passes: for this linear model
+    // each step has a closed form, s1 = sum x (m - 10 - 2 s2) / (3 sum x^2), s2 = (mean m - 10 - 3 s1 mean x) / 2
     const JointRefit three = joint_refit(kGrids, {0.8, 0}, f, rows);
     BOOST_TEST(three.passes == 3);
-    BOOST_TEST(std::abs(three.strengths[0] - 0.5) < 0.3);
-    BOOST_TEST(std::abs(three.strengths[1] - 1.0) < 1.0);
-    double start = 0;
-    for (std::size_t i = 0; i < rows.size(); ++i) start += std::pow(rows[i].angle_deg - f({0.8, 0})[i], 2);
-    BOOST_TEST(three.rmse_deg < std::sqrt(start / rows.size()));
+    double s1 = 0.8, s2 = 0, sxm = 0, sxx = 0, mean_m = 0, mean_x = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const double x = f.x[i], m = rows[i].angle_deg;
+        sxm += x * (m - 10), sxx += x * x, mean_m += m / rows.size(), mean_x += x / rows.size();
+    }
+    for (int pass = 0; pass < 3; ++pass) {
+        s1 = (sxm - 2 * s2 * mean_x * rows.size()) / (3 * sxx);
+        s2 = (mean_m - 10 - 3 * s1 * mean_x) / 2;
+    }
+    BOOST_TEST(three.strengths[0] == s1, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(three.strengths[1] == s2, boost::test_tools::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_CASE(joint_refit_leaves_out_unstable_grid_points) {
+    // the runs at s2 = 2 went unstable (NaN): the line is fitted on the other three points and still finds 1.0; an
+    // effect whose every point but one is unstable keeps its strength
+    const Linear f{{-2.5, -1.5, -0.5, 0.5, 1.5, 2.5}};
+    const auto rows = measured_by(f, 0.5, 1.0);
+    const auto unstable_at = [&](double bad) {
+        return [&f, bad](const std::vector<double>& s) {
+            std::vector<double> p = f(s);
+            if (s[1] >= bad) p[0] = NAN;
+            return p;
+        };
+    };
+    const JointRefit j = joint_refit(kGrids, {0.8, 0}, unstable_at(2), rows, 10, 1e-6);
+    BOOST_TEST(j.strengths[1] == 1.0, boost::test_tools::tolerance(1e-6));
+    const JointRefit k = joint_refit(kGrids, {0.8, 0.7}, unstable_at(0.5), rows, 10, 1e-6);
+    BOOST_TEST(k.strengths[1] == 0.7);  // one stable point (0) left: not fitted, not dropped
 }
 
 BOOST_AUTO_TEST_CASE(joint_refit_of_orthogonal_effects_takes_one_pass) {
-    // x centred (-2.5..2.5): the directions are orthogonal, the first pass is exact and the second moves nothing
+    // x centred (-2.5..2.5): the directions are orthogonal, the first pass is exact and the second (counted) moves
+    // nothing
     const Linear f{{-2.5, -1.5, -0.5, 0.5, 1.5, 2.5}};
     const auto rows = measured_by(f, 0.5, 1.0);
     const JointRefit j = joint_refit(kGrids, {0.8, 0}, f, rows, 10, 1e-6);
