@@ -24,7 +24,7 @@ std::vector<double> diagnose_noise_sd(const std::vector<double>& sim_sd, int see
                                       const std::vector<double>& measured_max) {
     std::vector<double> s(sim_sd.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const double range = (measured_max[i] - measured_min[i]) / 4;
+        const double range = measured_range_sd(measured_min[i], measured_max[i]);
         s[i] = std::max(0.01, std::sqrt(sim_sd[i] * sim_sd[i] / seeds + range * range));
     }
     return s;

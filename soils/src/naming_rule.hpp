@@ -47,7 +47,10 @@ struct NamingDecision {
 /// E(a, b) = n ln(1 + D/n) with D = sum ((a_i - b_i) / sigma_i)^2 (the header's formula).
 double expected_separation(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& sigma);
 
-/// sigma_i = sqrt(sd_i^2 / seeds + ((max_i - min_i) / 4)^2), floored at 0.01 deg.
+/// A measured range [min, max] read as +-2 sd: (max - min) / 4 (the one reading of a range as noise; NaN if absent).
+inline double measured_range_sd(double min_deg, double max_deg) { return (max_deg - min_deg) / 4; }
+
+/// sigma_i = sqrt(sd_i^2 / seeds + measured_range_sd_i^2), floored at 0.01 deg.
 std::vector<double> diagnose_noise_sd(const std::vector<double>& sim_sd, int seeds, const std::vector<double>& measured_min,
                                       const std::vector<double>& measured_max);
 

@@ -1,5 +1,7 @@
 #include "next_measurement.hpp"
 
+#include "naming_rule.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -52,7 +54,7 @@ std::size_t median_row(const std::vector<Condition>& rows) {
 double measurement_sd(const std::vector<Condition>& rows) {
     std::vector<double> sd;
     for (const auto& r : rows)
-        if (std::isfinite(r.angle_max_deg - r.angle_min_deg)) sd.push_back((r.angle_max_deg - r.angle_min_deg) / 4);
+        if (const double x = measured_range_sd(r.angle_min_deg, r.angle_max_deg); std::isfinite(x)) sd.push_back(x);
     if (sd.empty()) return 0.01;
     std::sort(sd.begin(), sd.end());
     const std::size_t n = sd.size();

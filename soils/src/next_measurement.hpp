@@ -40,7 +40,7 @@ std::vector<Proposal> proposals(const Condition& reference, double baseline_diam
 /// The index of the scored row whose measured angle is the median (the lower of the two middle ones).
 std::size_t median_row(const std::vector<Condition>& rows);
 
-/// sigma_m: the median over rows of (max - min)/4, floored at 0.01 deg.
+/// sigma_m: the median over rows of measured_range_sd (naming_rule.hpp), floored at 0.01 deg.
 double measurement_sd(const std::vector<Condition>& rows);
 
 struct NextMeasurement {
