@@ -20,11 +20,7 @@ namespace {
 ReposeConfig baseline_config(const std::string& config, const std::string& combo) {
     ReposeConfig base;
     if (!config.empty()) base = load_config(config);
-    if (!combo.empty()) {
-        const RollingId rolling = base.model.rolling;
-        base.model = parse_combination(combo);
-        if (combo.find('+') == std::string::npos) base.model.rolling = rolling;  // keep the file's rolling choice
-    }
+    set_combination(base, combo);  // a name without +rolling- keeps the file's rolling choice
     base = resolve_law_values(base);  // the scenario's values for the baseline's cohesion law
     validate(base);
     return base;
