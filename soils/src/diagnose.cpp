@@ -35,6 +35,28 @@ ReposeConfig config_for(const ReposeConfig& baseline, const Condition& row, cons
 
 // ---- statistics ----------------------------------------------------------------------------------------
 
+double bic_unknown_noise(double sse_value, std::size_t n, int p) {
+    const double s = std::max(sse_value, n * 1e-4);
+    return n * std::log(s / n) + p * std::log(static_cast<double>(n));
+}
+
+std::vector<double> predict_at(const CandidateScore& c, double s) {
+    const auto& g = c.grid;
+    std::size_t k = 1;
+    while (k + 1 < g.size() && s > g[k]) ++k;
+    const double w = g.size() < 2 ? 0 : std::clamp((s - g[k - 1]) / (g[k] - g[k - 1]), 0.0, 1.0);
+    std::vector<double> out(c.grid_deg.front().size());
+    for (std::size_t r = 0; r < out.size(); ++r)
+        out[r] = g.size() < 2 ? c.grid_deg[0][r] : (1 - w) * c.grid_deg[k - 1][r] + w * c.grid_deg[k][r];
+    return out;
+}
+
+std::vector<AddedEffect> named_effects(const DiagnosisRound& R) {
+    if (!names_an_effect(R)) return {};
+    if (R.pair.named) return {{&find_candidate(R.pair.a), R.pair.strength_a}, {&find_candidate(R.pair.b), R.pair.strength_b}};
+    return {{&find_candidate(R.named_effect), R.strength}};
+}
+
 namespace {
 
 struct Simulated {
@@ -90,11 +112,6 @@ std::vector<std::size_t> all_rows(std::size_t n) {
     return v;
 }
 
-/// BIC with unknown noise: n ln(SSE/n) + p ln n. SSE is floored at n (0.01 deg)^2 so a perfect fit stays finite.
-double bic(double sse_value, std::size_t n, int p) {
-    const double s = std::max(sse_value, n * 1e-4);
-    return n * std::log(s / n) + p * std::log(static_cast<double>(n));
-}
 
 Trend trend(const std::vector<Condition>& rows, const std::vector<double>& residual, const std::string& name) {
     Trend t;
@@ -119,17 +136,6 @@ Trend trend(const std::vector<Condition>& rows, const std::vector<double>& resid
     return t;
 }
 
-/// The candidate's prediction for every row at strength s: linear in s between grid points.
-std::vector<double> interpolate(const CandidateScore& c, double s) {
-    const auto& g = c.grid;
-    std::size_t k = 1;
-    while (k + 1 < g.size() && s > g[k]) ++k;
-    const double w = g.size() < 2 ? 0 : std::clamp((s - g[k - 1]) / (g[k] - g[k - 1]), 0.0, 1.0);
-    std::vector<double> out(c.grid_deg.front().size());
-    for (std::size_t r = 0; r < out.size(); ++r)
-        out[r] = g.size() < 2 ? c.grid_deg[0][r] : (1 - w) * c.grid_deg[k - 1][r] + w * c.grid_deg[k][r];
-    return out;
-}
 
 struct FitProblem {
     const CandidateScore* c;
@@ -138,7 +144,7 @@ struct FitProblem {
 };
 double fit_sse(double s, void* p) {
     const auto* f = static_cast<const FitProblem*>(p);
-    return sse(*f->rows, interpolate(*f->c, s), *f->use);
+    return sse(*f->rows, predict_at(*f->c, s), *f->use);
 }
 
 /// argmin over [grid front, back] of the SSE on `use`: a dense scan, then Brent in the best bracket.
@@ -190,6 +196,47 @@ NextMeasurement find_next_measurement(const ReposeConfig& baseline, const std::v
     return choose_next_measurement(props, R.indistinguishable, mean, sd, static_cast<int>(seeds.size()), measurement_sd(rows));
 }
 
+double rmse(const std::vector<Condition>& rows, const std::vector<double>& sim) {
+    return std::sqrt(sse(rows, sim, all_rows(rows.size())) / rows.size());
+}
+
+/// The pair search's confirmation (PairSearch): a simulated joint refit of the screened pair from the screen's
+/// strengths, on top of the model going in; named when its BIC still beats the reference by the threshold.
+void confirm_pair(const ReposeConfig& baseline, const std::vector<Condition>& rows, const std::vector<AddedEffect>& effects,
+                  const std::vector<unsigned long>& seeds, const DiagnoseOptions& o, RunCache& cache, int p_now, PairSearch& P) {
+    const Candidate& A = find_candidate(P.a);
+    const Candidate& B = find_candidate(P.b);
+    const auto predict = [&](const std::vector<double>& s) {
+        auto with = effects;
+        with.push_back({&A, s[0]});
+        with.push_back({&B, s[1]});
+        return run_model(baseline, rows, with, seeds, o.jobs, cache, "pair " + P.a + "+" + P.b, o.progress, true, true).mean;
+    };
+    const auto bic_of = [&](const std::vector<double>& p) {
+        if (!std::all_of(p.begin(), p.end(), [](double x) { return std::isfinite(x); })) return double(INFINITY);
+        return bic_unknown_noise(sse(rows, p, all_rows(rows.size())), rows.size(), p_now + 2);
+    };
+    P.simulated = true;
+    // the screen's own point first (one model's runs): where it does not beat the reference, the screen misled and the
+    // joint refit (a few hundred runs) is not made
+    const std::vector<double> at_screen = predict({P.screen_strength_a, P.screen_strength_b});
+    if (bic_of(at_screen) - P.reference_bic > o.bic_threshold) {
+        P.strength_a = P.screen_strength_a;
+        P.strength_b = P.screen_strength_b;
+        P.rmse_deg = rmse(rows, at_screen);
+        P.bic = bic_of(at_screen);
+        return;
+    }
+    const JointRefit J = joint_refit({A.grid, B.grid}, {P.screen_strength_a, P.screen_strength_b}, predict, rows);
+    P.strength_a = J.strengths[0];
+    P.strength_b = J.strengths[1];
+    P.passes = J.passes;
+    P.rmse_deg = J.rmse_deg;
+    P.bic = bic_of(J.prediction_deg);
+    const bool both = !(P.strength_a == 0 && A.grid.front() == 0) && !(P.strength_b == 0 && B.grid.front() == 0);
+    P.named = both && P.bic - P.reference_bic <= o.bic_threshold;  // a member refitted to zero: the single suffices
+}
+
 /// One clause for the verdict.
 std::string describe(const NextMeasurement& m) {
     if (!m.found) return "no condition to propose";
@@ -202,9 +249,6 @@ std::string describe(const NextMeasurement& m) {
     return s;
 }
 
-double rmse(const std::vector<Condition>& rows, const std::vector<double>& sim) {
-    return std::sqrt(sse(rows, sim, all_rows(rows.size())) / rows.size());
-}
 
 }  // namespace
 
@@ -315,7 +359,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
         R.before_columns = current.columns;
         R.gap_before_deg = rmse(rows, current.mean);
         const int p_now = static_cast<int>(effects.size());
-        R.bic_before = bic(sse(rows, current.mean, all_rows(n)), n, p_now);
+        R.bic_before = bic_unknown_noise(sse(rows, current.mean, all_rows(n)), n, p_now);
         std::vector<double> residual(n);
         for (std::size_t i = 0; i < n; ++i) residual[i] = rows[i].angle_deg - current.mean[i];
         for (std::size_t i = 0; i < n; ++i)
@@ -353,10 +397,10 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
             }
             s.strength = calibrate_strength(s, rows, all_rows(n));
             std::tie(s.strength_low, s.strength_high) = likelihood_interval(
-                [&](double x) { return sse(rows, interpolate(s, x), all_rows(n)); }, s.strength, s.grid.front(), s.grid.back(), n);
-            const std::vector<double> pred = interpolate(s, s.strength);
+                [&](double x) { return sse(rows, predict_at(s, x), all_rows(n)); }, s.strength, s.grid.front(), s.grid.back(), n);
+            const std::vector<double> pred = predict_at(s, s.strength);
             s.rmse_deg = rmse(rows, pred);
-            s.bic = bic(sse(rows, pred, all_rows(n)), n, p_now + 1);
+            s.bic = bic_unknown_noise(sse(rows, pred, all_rows(n)), n, p_now + 1);
             s.delta_bic = s.bic - R.bic_before;
             // leave one soil out: fit on the others, predict the held-out soil
             double loso = 0;
@@ -364,7 +408,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                 std::vector<std::size_t> fit, held;
                 for (std::size_t i = 0; i < n; ++i) (rows[i].soil == soil ? held : fit).push_back(i);
                 if (fit.empty()) continue;
-                loso += sse(rows, interpolate(s, calibrate_strength(s, rows, fit)), held);
+                loso += sse(rows, predict_at(s, calibrate_strength(s, rows, fit)), held);
             }
             s.loso_rmse_deg = soils.size() > 1 ? std::sqrt(loso / n) : NAN;
             R.scores.push_back(s);
@@ -372,7 +416,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
         // the naming rule (naming_rule.hpp), on the tried candidates' predictions at their strengths
         std::vector<RuleCandidate> tried;
         for (const auto& s : R.scores)
-            if (s.refusal.empty()) tried.push_back({s.name, s.bic, s.delta_bic, s.loso_rmse_deg, interpolate(s, s.strength)});
+            if (s.refusal.empty()) tried.push_back({s.name, s.bic, s.delta_bic, s.loso_rmse_deg, predict_at(s, s.strength)});
         std::vector<double> lo, hi;
         for (const auto& row : rows) lo.push_back(row.angle_min_deg), hi.push_back(row.angle_max_deg);
         const std::vector<double> sigma = diagnose_noise_sd(current.sd, o.seeds, lo, hi);
@@ -384,7 +428,40 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
         }
         const NamingDecision decision = decide(tried, o.bic_threshold, R.gap_before_deg, sigma);
         R.indistinguishable = decision.indistinguishable;
-        if (decision.named == "none" || decision.named == "ambiguous") {
+        if (o.pairs && decision.named != "ambiguous") {
+            R.pair = screen_pairs(R.scores, current.mean, rows, p_now);
+            const auto single = std::find_if(R.scores.begin(), R.scores.end(), [&](const CandidateScore& c) { return c.name == decision.named; });
+            R.pair.reference_bic = single != R.scores.end() ? single->bic : R.bic_before;
+            if (!R.pair.a.empty() && R.pair.screen_bic - R.pair.reference_bic <= o.bic_threshold)
+                confirm_pair(baseline, rows, effects, seeds, o, cache, p_now, R.pair);
+        }
+        if (R.pair.named) {
+            const PairSearch& P = R.pair;
+            R.named_effect = P.a + "+" + P.b;
+            R.delta_bic = P.bic - R.bic_before;
+            effects.push_back({&find_candidate(P.a), P.strength_a});
+            effects.push_back({&find_candidate(P.b), P.strength_b});
+            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + R.named_effect, o.progress, false, true);
+            R.after_deg = current.mean;
+            R.gap_after_deg = rmse(rows, current.mean);
+            R.joint = effects;
+            R.joint_passes = P.passes;
+            R.joint_after_deg = current.mean;
+            R.gap_joint_deg = R.gap_after_deg;
+            R.verdict = "the pair " + P.a + " " + fmt("%.3g", P.strength_a) + " + " + P.b + " " + fmt("%.3g", P.strength_b) +
+                        ", fitted jointly (" + std::to_string(P.passes) + " passes of simulated runs from the additive screen's " +
+                        fmt("%.3g", P.screen_strength_a) + ", " + fmt("%.3g", P.screen_strength_b) + "): BIC " +
+                        fmt("%+.1f", P.bic - P.reference_bic) + " against " +
+                        (decision.named == "none" ? std::string("the model going in") : "the best single, " + decision.named) +
+                        ", delta BIC " + fmt("%.1f", R.delta_bic) + "; gap " + fmt("%.2f", R.gap_before_deg) + " -> " +
+                        fmt("%.2f", R.gap_after_deg) + " deg in new runs; no interval or held-out error for a pair's strengths";
+            for (const AddedEffect& e : named_effects(R)) {
+                const Plausibility where = plausibility(*e.candidate, e.strength, NAN, NAN);
+                if (where != Plausibility::inside)
+                    R.verdict += "; " + e.candidate->name + " at " + fmt("%.3g", e.strength) + " lies outside the plausible " +
+                                 fmt("%g", e.candidate->plausible.low) + "–" + fmt("%g", e.candidate->plausible.high) + " " + e.candidate->unit;
+            }
+        } else if (decision.named == "none" || decision.named == "ambiguous") {
             R.named_effect = decision.named;
             R.verdict = decision.reason;
             if (decision.named == "ambiguous") {
@@ -425,7 +502,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                                                                "else is missing or that the mapping from conditions is wrong"
                                                              : "");
         }
-        if (names_an_effect(R) && effects.size() >= 2 && o.joint) {
+        if (names_an_effect(R) && effects.size() >= (R.pair.named ? 3u : 2u) && o.joint) {
             std::vector<std::vector<double>> grids;
             std::vector<double> start;
             for (const AddedEffect& e : effects) grids.push_back(e.candidate->grid), start.push_back(e.strength);

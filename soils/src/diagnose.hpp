@@ -20,7 +20,8 @@
 //               interpolant).
 // Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`; from the
 // second named effect on, all named strengths are refitted together (joint_refit) before the next round, and an
-// effect the joint fit sets to zero is dropped (the evidence for it was another effect's).
+// effect the joint fit sets to zero is dropped (the evidence for it was another effect's). Each round also searches
+// over pairs of candidates (PairSearch): a pair that beats the round's single by the threshold is named in its place.
 // Before any fit (diagnose_screen.hpp): conditions measured above the test's largest angle are left out of the
 // scores with the reason, a simulated column enters right-censored at its own angle (the means in before_deg,
 // after_deg are these scored means), and a baseline whose runs mostly spilled or never settled is warned about. An ambiguous round proposes the measurement that would decide it
@@ -36,6 +37,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <utility>
@@ -68,6 +70,37 @@ struct CandidateScore {
     std::vector<std::vector<double>> grid_deg;  ///< [grid point][row] mean angle
 };
 
+/// A round's search over pairs of candidates (issue 13 item 5; screen_pairs, pair_search.cpp). Two effects hidden
+/// together can be mimicked by one that fits their sum, and then the greedy rounds find nothing left for a second;
+/// so every pair of tried candidates of different effects is also fitted, first from the single fits alone:
+///   screen   p_ab(s_a, s_b) = p_a(s_a) + p_b(s_b) - p_now  (additive, no new runs), both strengths fitted by
+///            joint_refit from the single fits; BIC with two strengths more than the model going in; a pair fitted
+///            with a member at its grid's zero is that member's partner alone, not a pair;
+///   confirm  the best pair by the screen, when its BIC is below the reference (the round's named single, else the
+///            model going in) by the naming threshold: simulated at the screen's strengths and, if it still beats the
+///            reference there, refitted jointly in simulated runs from them (joint_refit);
+///   name     the pair in the single's place when the simulated fit's BIC is still below the reference by the
+///            threshold. Its strengths carry no interval and no leave-one-soil-out error (the verdict says so).
+struct PairSearch {
+    std::string a, b;                    ///< the best pair by the screen ("": fewer than two candidates to pair)
+    double screen_strength_a = NAN, screen_strength_b = NAN, screen_rmse_deg = NAN, screen_bic = NAN;
+    double reference_bic = NAN;          ///< what the pair must beat
+    bool simulated = false;              ///< the screen passed: the joint refit was run
+    double strength_a = NAN, strength_b = NAN, rmse_deg = NAN, bic = NAN;
+    int passes = 0;                      ///< of the joint refit (0: the screen's point did not beat the reference)
+    bool named = false;                  ///< named in the round (named_effect "a+b")
+};
+
+/// The best pair by the additive screen (PairSearch) among `scores` (those tried, with a grid); `now_deg` is the
+/// model going in, per row, and `p_now` its number of calibrated strengths. Only the screen's fields are filled.
+PairSearch screen_pairs(const std::vector<CandidateScore>& scores, const std::vector<double>& now_deg,
+                        const std::vector<Condition>& rows, int p_now);
+
+/// The candidate's prediction for every row at strength s: linear in s between its grid points.
+std::vector<double> predict_at(const CandidateScore& c, double s);
+/// BIC with unknown noise: n ln(SSE/n) + p ln n, SSE floored at n (0.01 deg)^2 so that a perfect fit stays finite.
+double bic_unknown_noise(double sse, std::size_t n, int p);
+
 struct DiagnosisRound {
     std::vector<AddedEffect> effects;       ///< the model going in (baseline + effects named before)
     std::vector<double> before_deg, before_sd_deg;  ///< per scored row
@@ -76,9 +109,9 @@ struct DiagnosisRound {
     std::size_t largest_row = 0;            ///< the row with the largest |residual|
     std::vector<Trend> trends;
     std::vector<CandidateScore> scores;
-    std::string named_effect = "none";      ///< a candidate, "none" or "ambiguous" (naming_rule.hpp)
+    std::string named_effect = "none";      ///< a candidate, a pair "a+b" (PairSearch), "none" or "ambiguous" (naming_rule.hpp)
     std::vector<std::string> indistinguishable;  ///< with "ambiguous": the candidates these data cannot tell apart
-    double strength = NAN, delta_bic = NAN;
+    double strength = NAN, delta_bic = NAN;  ///< strength: NaN for a pair (its strengths are in `joint`)
     double strength_low = NAN, strength_high = NAN;  ///< the named strength's 95 % likelihood interval
     std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
     double gap_after_deg = NAN;
@@ -90,10 +123,13 @@ struct DiagnosisRound {
     double gap_joint_deg = NAN;
     std::string verdict;                    ///< one sentence: why this effect, or why none (the stop rule)
     NextMeasurement next;                   ///< with "ambiguous": the condition that would decide (next_measurement.hpp)
+    PairSearch pair;                        ///< the search over pairs (not made in an ambiguous round)
 };
 
 /// Whether the round named an effect (and added it): not "none", not "ambiguous".
 inline bool names_an_effect(const DiagnosisRound& R) { return R.named_effect != "none" && R.named_effect != "ambiguous"; }
+/// The effects a naming round added: one, or the pair (its joint strengths).
+std::vector<AddedEffect> named_effects(const DiagnosisRound& R);
 
 struct DiagnoseOptions {
     int seeds = 3;              ///< seeds per condition (1, 2, ... ; synthesize uses others)
@@ -101,6 +137,7 @@ struct DiagnoseOptions {
     int max_rounds = 2;
     double bic_threshold = -6;  ///< name an effect only when delta_bic <= this
     bool joint = true;          ///< refit all named strengths together once a round names a second effect
+    bool pairs = true;          ///< search over pairs of candidates (PairSearch)
     bool progress = true;
 };
 

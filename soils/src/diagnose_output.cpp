@@ -4,6 +4,7 @@
 
 #include "repose/output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,31 @@ nlohmann::json effects_json(const std::vector<AddedEffect>& effects) {
 /// The point estimate inside the candidate's plausible range (the interval's place: `plausibility`).
 bool plausible(const std::string& candidate, double strength) {
     return plausibility(find_candidate(candidate), strength, NAN, NAN) == Plausibility::inside;
+}
+/// Every effect the round named inside its plausible range.
+bool plausible(const DiagnosisRound& R) {
+    const auto named = named_effects(R);
+    return std::all_of(named.begin(), named.end(), [](const AddedEffect& e) { return plausible(e.candidate->name, e.strength); });
+}
+/// "name (strength)" for each effect the round named, joined by " + ".
+std::string named_label(const DiagnosisRound& R) {
+    std::string s;
+    for (const AddedEffect& e : named_effects(R)) s += (s.empty() ? "" : " + ") + e.candidate->name + " (" + fmt("%.3g", e.strength) + ")";
+    return s;
+}
+
+nlohmann::json pair_json(const PairSearch& P) {
+    using nlohmann::json;
+    if (P.a.empty()) return nullptr;
+    auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+    return {{"pair", {P.a, P.b}},
+            {"screen", {{"strengths", {num(P.screen_strength_a), num(P.screen_strength_b)}}, {"rmse_deg", num(P.screen_rmse_deg)},
+                        {"bic", num(P.screen_bic)}}},
+            {"reference_bic", num(P.reference_bic)},
+            {"simulated", P.simulated ? json{{"strengths", {num(P.strength_a), num(P.strength_b)}}, {"rmse_deg", num(P.rmse_deg)},
+                                             {"bic", num(P.bic)}, {"passes", P.passes}}
+                                      : json(nullptr)},
+            {"named", P.named}};
 }
 
 constexpr const char* kCensoring =
@@ -79,7 +105,7 @@ nlohmann::json to_json(const Diagnosis& d) {
                           {"indistinguishable", R.indistinguishable},
                           {"strength", num(R.strength)},
                           {"strength_interval", {num(R.strength_low), num(R.strength_high)}},
-                          {"plausible", names_an_effect(R) ? json(plausible(R.named_effect, R.strength)) : json(nullptr)},
+                          {"plausible", names_an_effect(R) ? json(plausible(R)) : json(nullptr)},
                           {"delta_bic", num(R.delta_bic)},
                           {"gap_before_deg", R.gap_before_deg},
                           {"gap_after_deg", num(R.gap_after_deg)},
@@ -94,6 +120,7 @@ nlohmann::json to_json(const Diagnosis& d) {
                           {"before_columns", R.before_columns},
                           {"after_deg", R.after_deg},
                           {"next_measurement", next_json(R.next)},
+                          {"pair_search", pair_json(R.pair)},
                           {"joint_refit", R.joint_passes == 0 ? json(nullptr) : json{{"effects", effects_json(R.joint)}, {"passes", R.joint_passes},
                                                                                       {"gap_deg", num(R.gap_joint_deg)}, {"after_deg", R.joint_after_deg}}}});
     }
@@ -168,7 +195,10 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
           "named when ΔBIC ≤ " << fmt("%g", d.bic_threshold) << " and its leave-one-soil-out (LOSO) RMSE is below the current model's (soils/src/naming_rule.hpp). "
           "Rivals within 2 BIC units whose predictions differ by less than the data's noise (E = n ln(1 + D/n) < 2, "
           "D = Σ((p_a − p_b)/σ)², σ from the seeds' sd and the measured range read as ±2σ) make the verdict ambiguous; between "
-          "rivals that predict differently the lower LOSO error decides, among those that pass " << fmt("%g", d.bic_threshold) << " themselves.\n\n"
+          "rivals that predict differently the lower LOSO error decides, among those that pass " << fmt("%g", d.bic_threshold) << " themselves. Pairs of candidates are screened from the single fits "
+          "(each one's change from the model going in, summed; both strengths fitted jointly, no new runs); the best pair, when its BIC "
+          "beats the round's best model by " << fmt("%g", -d.bic_threshold) << ", is refitted jointly in simulated runs and named in the "
+          "single's place if it still does.\n\n"
        << candidates_table() << "\n";
     md << "## What was scored\n\n" << rows.size() << " of " << rows.size() + d.excluded.size()
        << " measured conditions (the test shows at most " << fmt("%.1f", d.reach_deg) << "°). Censoring: " << kCensoring << ".\n\n";
@@ -204,6 +234,18 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
                << fmt("%g", c.plausible.low) << "–" << fmt("%g", c.plausible.high) << ": "
                << to_string(plausibility(c, s.strength, s.strength_low, s.strength_high)) << " | " << fmt("%.2f", s.rmse_deg) << " | " << fmt("%.1f", s.delta_bic) << " | " << fmt("%.2f", s.loso_rmse_deg)
                << (s.note.empty() ? "" : " (" + s.note + ")") << " | " << fmt("%.1f", s.separation_from_best) << " |\n";
+        }
+        if (!R.pair.a.empty()) {
+            const PairSearch& P = R.pair;
+            md << "\nPairs (additive screen from the single fits, no new runs): best " << P.a << " " << fmt("%.3g", P.screen_strength_a)
+               << " + " << P.b << " " << fmt("%.3g", P.screen_strength_b) << ", RMSE " << fmt("%.2f", P.screen_rmse_deg) << "°, BIC "
+               << fmt("%+.1f", P.screen_bic - P.reference_bic) << " against the round's best model";
+            if (P.simulated)
+                md << "; simulated joint refit (" << P.passes << " passes): " << fmt("%.3g", P.strength_a) << " + " << fmt("%.3g", P.strength_b)
+                   << ", RMSE " << fmt("%.2f", P.rmse_deg) << "°, BIC " << fmt("%+.1f", P.bic - P.reference_bic) << (P.named ? ": named" : ": not named");
+            else
+                md << ": above " << fmt("%g", d.bic_threshold) << ", not simulated";
+            md << ".\n";
         }
         md << "\nVerdict: " << R.verdict << ".\n\n";
         if (R.next.found) {
@@ -254,7 +296,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
         const char* colours[] = {"#1f4e9a", "#2e8b57", "#8e44ad"};
         for (std::size_t k = 0; k < named.size(); ++k)
             s << ", '" << dat << "' using 1:" << 7 + k << " with linespoints pt 6 lc rgb '" << colours[k % 3] << "' title '+ "
-              << named[k]->named_effect << " (" << fmt("%.3g", named[k]->strength) << ")' noenhanced";
+              << named_label(*named[k]) << "' noenhanced";
         if (joint) s << ", '" << dat << "' using 1:" << 7 + named.size() << " with linespoints pt 8 lc rgb '#d35400' title 'joint refit'";
         s << "\n";
         draw_with_gnuplot(png, s.str(), {dat});

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -77,8 +78,8 @@ std::vector<Condition> conditions() {
     return rows;
 }
 
-RunCache& cache() {  // one cache for the whole suite: the diagnoses share their grid runs
-    static RunCache c;
+RunCache& cache() {  // one cache for the whole suite: the diagnoses share their grid runs (SOILDEM_TEST_JOURNAL: journalled
+    static RunCache c(std::getenv("SOILDEM_TEST_JOURNAL") ? std::getenv("SOILDEM_TEST_JOURNAL") : "");  // there, for reruns by name)
     return c;
 }
 
@@ -114,6 +115,13 @@ Diagnosis run(const std::vector<AddedEffect>& hidden, int rounds, unsigned long 
             BOOST_TEST_MESSAGE("    " << s.name << " s=" << s.strength << " rmse=" << s.rmse_deg << " dBIC=" << s.delta_bic
                                       << " loso=" << s.loso_rmse_deg << " " << s.refusal << s.note << g.str());
         }
+        if (!R.pair.a.empty())
+            BOOST_TEST_MESSAGE("    pair screen: " << R.pair.a << " " << R.pair.screen_strength_a << " + " << R.pair.b << " "
+                                                   << R.pair.screen_strength_b << " rmse " << R.pair.screen_rmse_deg << " BIC "
+                                                   << R.pair.screen_bic - R.pair.reference_bic << " vs the round's best; simulated "
+                                                   << R.pair.simulated << " (" << R.pair.strength_a << ", " << R.pair.strength_b
+                                                   << ", rmse " << R.pair.rmse_deg << ", BIC " << R.pair.bic - R.pair.reference_bic
+                                                   << ") named " << R.pair.named);
     }
     BOOST_TEST_MESSAGE("  runs made so far " << cache().made());
     return d;
@@ -169,12 +177,17 @@ BOOST_AUTO_TEST_CASE(nothing_hidden_names_none) {
 }
 
 // Two hidden effects, the issue-13 case: rolling resistance 0.15 + clay cohesion 0.7, both to be found, their
-// strengths within 35 % after the joint refit. A KNOWN FAILURE, DISABLED in CI (≈ 500 new runs, 5 min: more than the
-// suite's other cases together); run it by name (test_diagnose --run_test=two_hidden_effects_found_with_a_joint_refit).
-// On 2026-12-18 the first round names capillary cohesion alone (k = 1.20, delta BIC -28.5), which fits these eight
-// conditions to 1.04 deg RMSE (from 18.4), and the second round's best (rolling, -2.1) has nothing left to explain,
-// so no second effect is named and no joint refit is made: one effect explains both here, and only a search over
-// pairs of candidates (each pair jointly refitted from its single fits) could prefer the true pair.
+// strengths within 35 % after the joint refit. A KNOWN FAILURE, DISABLED in CI (~900 new runs, 5 min 38 s: more than
+// the suite's other cases together); run it by name (test_diagnose --run_test=two_hidden_effects_found_with_a_joint_refit;
+// SOILDEM_TEST_JOURNAL=file keeps the runs for a rerun). On 2026-12-18 the first round names capillary cohesion
+// alone (k = 1.20, delta BIC -28.5), which fits these eight conditions to 1.04 deg RMSE in new runs (from 18.4); the
+// second round's best (rolling, -2.1) has nothing left to explain; the pair search's screen finds no pair better than
+// capillary (PairSearch), so nothing is simulated. The data, not the rule, decide this: the true pair at its hidden
+// strengths, simulated with the diagnosis's seeds 1-3, fits the data (made with seeds 1001-1003) to 3.51 deg RMSE
+// (BIC +24.3 against capillary's +2.8), and a 3 x 3 grid around it (rolling 0.1-0.2 x clay 0.5-1.0) to 2.57-6.20 deg,
+// not monotone in either strength: these ~150-sphere heaps scatter more from seed to seed under rolling + clay than
+// capillary alone misses by. What would let a diagnosis find this pair is data that can tell it from capillary (more
+// seeds, larger heaps, or conditions where capillary and clay part), not another naming rule.
 BOOST_AUTO_TEST_CASE(two_hidden_effects_found_with_a_joint_refit, *boost::unit_test::disabled()) {
     BOOST_TEST_MESSAGE("hidden rolling_resistance 0.15 + clay_cohesion 0.7");
     const Diagnosis d =

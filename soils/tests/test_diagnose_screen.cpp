@@ -257,3 +257,48 @@ BOOST_AUTO_TEST_CASE(joint_refit_stays_on_the_grids) {
     BOOST_TEST(j.strengths[1] == 2.0);
     BOOST_TEST(j.strengths[0] == 0.5, boost::test_tools::tolerance(1e-6));  // orthogonal: unaffected
 }
+
+namespace {
+/// A tried candidate whose every grid point predicts `now + s * direction` (linear in s, so the additive screen is exact).
+CandidateScore linear_score(const std::string& name, const std::vector<double>& direction, double now, double fitted) {
+    CandidateScore c;
+    c.name = name;
+    c.grid = find_candidate(name).grid;
+    for (double g : c.grid) {
+        std::vector<double> p;
+        for (double x : direction) p.push_back(now + g * x);
+        c.grid_deg.push_back(p);
+    }
+    c.strength = fitted;
+    return c;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(pair_screen_finds_two_effects_from_their_single_fits) {
+    // six rows, the model going in at 10 deg everywhere; rolling shifts every row by 2 s, clay by s x_r
+    // (x = 0..5), capillary by s (2 + x_r + (-1)^r), and clay's optimum mapping by s x_r as well. The data: rolling
+    // 0.2 + clay 0.7, so 10.4 + 0.7 x. The single fits start far off (rolling at its grid's end 0.35, clay at 0):
+    // the screen must pick (rolling, clay), never pair clay with its own alternative mapping (one effect), and
+    // reach 0.2 and 0.7: the directions correlate (cos 0.83), so each coordinate pass leaves 0.68 of the error
+    // and the 1e-4 stopping step leaves at most ~2e-4 of a grid's range (0.35, 4): 1e-3 of the range is asserted.
+    const std::vector<double> x = {0, 1, 2, 3, 4, 5}, uniform(6, 2.0);
+    std::vector<double> capillary;
+    for (std::size_t r = 0; r < x.size(); ++r) capillary.push_back(2 + x[r] + (r % 2 ? -1.0 : 1.0));
+    std::vector<Condition> rows;
+    for (double xi : x) rows.push_back(row("s", 10, 10 + 2 * 0.2 + 0.7 * xi, 9, 20));
+    const std::vector<CandidateScore> scores = {linear_score("rolling_resistance", uniform, 10, 0.35),
+                                                linear_score("capillary_cohesion", capillary, 10, 0.3),
+                                                linear_score("clay_cohesion", x, 10, 0),
+                                                linear_score("clay_cohesion_optimum", x, 10, 0.7)};
+    const PairSearch p = screen_pairs(scores, std::vector<double>(6, 10.0), rows, 0);
+    BOOST_TEST(p.a == "rolling_resistance");
+    BOOST_TEST(p.b == "clay_cohesion");  // not clay_cohesion_optimum, which fits as well: scores' order decides a tie
+    BOOST_TEST(std::abs(p.screen_strength_a - 0.2) <= 1e-3 * 0.35);
+    BOOST_TEST(std::abs(p.screen_strength_b - 0.7) <= 1e-3 * 4);
+    // a fit to below 1e-3 deg RMSE: SSE < 6e-6, under the BIC's floor of n (0.01 deg)^2 = 6e-4, so its BIC is the
+    // floor's, n ln(1e-4) + 2 ln n = -51.68 (two strengths more than the model going in)
+    BOOST_TEST(p.screen_rmse_deg < 1e-3);
+    BOOST_TEST(p.screen_bic == 6 * std::log(1e-4) + 2 * std::log(6.0), boost::test_tools::tolerance(1e-12));
+    // one candidate alone (or one effect in two mappings) has no pair
+    BOOST_TEST(screen_pairs({scores[2], scores[3]}, std::vector<double>(6, 10.0), rows, 0).a.empty());
+}
