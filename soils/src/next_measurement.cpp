@@ -1,5 +1,6 @@
 #include "next_measurement.hpp"
 
+#include "median.hpp"
 #include "naming_rule.hpp"
 
 #include <algorithm>
@@ -55,11 +56,7 @@ double measurement_sd(const std::vector<Condition>& rows) {
     std::vector<double> sd;
     for (const auto& r : rows)
         if (const double x = measured_range_sd(r.angle_min_deg, r.angle_max_deg); std::isfinite(x)) sd.push_back(x);
-    if (sd.empty()) return 0.01;
-    std::sort(sd.begin(), sd.end());
-    const std::size_t n = sd.size();
-    const double median = n % 2 ? sd[n / 2] : 0.5 * (sd[n / 2 - 1] + sd[n / 2]);
-    return std::max(median, 0.01);
+    return sd.empty() ? 0.01 : std::max(median(sd), 0.01);
 }
 
 NextMeasurement choose_next_measurement(const std::vector<Proposal>& props, const std::vector<std::string>& names,

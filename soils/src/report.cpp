@@ -1,4 +1,5 @@
 #include "report.hpp"
+#include "median.hpp"
 
 #include "recommend.hpp"
 
@@ -66,16 +67,6 @@ std::vector<PaperRecommendation> read_paper_table6(const std::string& path) {
     }
     return rows;
 }
-
-namespace {
-/// The median (the mean of the middle two for an even count); 0 for none.
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-}  // namespace
 
 std::vector<CombinationAngles> collect(const std::vector<nlohmann::json>& runs) {
     std::map<std::string, std::vector<const nlohmann::json*>> by;
