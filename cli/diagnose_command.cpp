@@ -48,7 +48,7 @@ void add_diagnose_command(CLI::App& app) {
         std::string measured, baseline, config, candidates = "all", out = "diagnosis";
         DiagnoseOptions d;
         JournalOptions journal_options;
-        bool json = false, quiet = false, no_pairs = false;
+        bool json = false, quiet = false, no_pairs = false, no_joint = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("diagnose", "Find where a baseline misses measured data, name the missing effect, add it");
@@ -62,11 +62,13 @@ void add_diagnose_command(CLI::App& app) {
     cmd->add_option("--rounds", o->d.max_rounds, "at most this many effects, one per round")->capture_default_str();
     cmd->add_option("--bic-threshold", o->d.bic_threshold, "name an effect only when delta BIC <= this")->capture_default_str();
     cmd->add_flag("--no-pairs", o->no_pairs, "no search over pairs of candidates (each pair screened from the single fits, the best one simulated)");
+    cmd->add_flag("--no-joint", o->no_joint, "no joint refit of the named strengths once a second effect is named");
     cmd->add_flag("--json", o->json, "print the figures as JSON");
     cmd->add_flag("--quiet", o->quiet, "no progress lines");
     o->journal_options.add_to(cmd);
     cmd->callback([o] {
         o->d.pairs = !o->no_pairs;
+        o->d.joint = !o->no_joint;
         require(o->d.jobs >= 1 && o->d.jobs <= 64, "jobs", o->d.jobs, "[1, 64]");
         require(o->d.bic_threshold < 0, "bic-threshold", o->d.bic_threshold, "(-inf, 0)");
         const ReposeConfig base = baseline_config(o->config, o->baseline);
@@ -83,7 +85,7 @@ void add_diagnose_command(CLI::App& app) {
         std::ostringstream cmdline;
         cmdline << "soildem diagnose --measured " << o->measured << " --baseline " << o->baseline
                 << (o->config.empty() ? "" : " --config " + o->config) << " --candidates " << o->candidates << " --seeds "
-                << o->d.seeds << " --rounds " << o->d.max_rounds << (o->no_pairs ? " --no-pairs" : "");
+                << o->d.seeds << " --rounds " << o->d.max_rounds << (o->no_pairs ? " --no-pairs" : "") << (o->no_joint ? " --no-joint" : "");
         write_diagnosis(o->out, d, cmdline.str());
         const json j = to_json(d);
         if (o->json) print_json(j);

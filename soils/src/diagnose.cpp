@@ -112,7 +112,6 @@ std::vector<std::size_t> all_rows(std::size_t n) {
     return v;
 }
 
-
 Trend trend(const std::vector<Condition>& rows, const std::vector<double>& residual, const std::string& name) {
     Trend t;
     t.covariate = name;
@@ -135,7 +134,6 @@ Trend trend(const std::vector<Condition>& rows, const std::vector<double>& resid
     t.p_value = se > 0 ? 2 * gsl_cdf_tdist_Q(std::abs(t.slope / se), n - 2) : 0.0;
     return t;
 }
-
 
 struct FitProblem {
     const CandidateScore* c;
@@ -200,12 +198,25 @@ double rmse(const std::vector<Condition>& rows, const std::vector<double>& sim) 
     return std::sqrt(sse(rows, sim, all_rows(rows.size())) / rows.size());
 }
 
-/// The pair search's confirmation (PairSearch): a simulated joint refit of the screened pair from the screen's
-/// strengths, on top of the model going in; named when its BIC still beats the reference by the threshold.
+/// The pair search's confirmation (PairSearch), on top of the model going in: the screened pair simulated at the
+/// screen's strengths and, if it beats the simulated reference there, refitted jointly; named when the refit still
+/// beats it by the threshold. `reference`: the named single at its strength (null: the model going in, whose BIC is
+/// the round's bic_before) -- simulated, so that runs are compared with runs, not with an interpolant.
 void confirm_pair(const ReposeConfig& baseline, const std::vector<Condition>& rows, const std::vector<AddedEffect>& effects,
-                  const std::vector<unsigned long>& seeds, const DiagnoseOptions& o, RunCache& cache, int p_now, PairSearch& P) {
+                  const std::vector<unsigned long>& seeds, const DiagnoseOptions& o, RunCache& cache, int p_now,
+                  const AddedEffect* reference, double bic_before, PairSearch& P) {
     const Candidate& A = find_candidate(P.a);
     const Candidate& B = find_candidate(P.b);
+    if (reference) {  // the runs the single's confirmation makes if it is named: no run is wasted
+        auto with = effects;
+        with.push_back(*reference);
+        const auto m = run_model(baseline, rows, with, seeds, o.jobs, cache, "confirm " + reference->candidate->name, o.progress, true, true).mean;
+        P.reference_bic = std::all_of(m.begin(), m.end(), [](double x) { return std::isfinite(x); })
+                              ? bic_unknown_noise(sse(rows, m, all_rows(rows.size())), rows.size(), p_now + 1)
+                              : double(INFINITY);
+    } else {
+        P.reference_bic = bic_before;
+    }
     const auto predict = [&](const std::vector<double>& s) {
         auto with = effects;
         with.push_back({&A, s[0]});
@@ -248,7 +259,6 @@ std::string describe(const NextMeasurement& m) {
     if (!m.decisive) s += ": below z = 2, so not even the best proposed condition would separate them reliably";
     return s;
 }
-
 
 }  // namespace
 
@@ -431,9 +441,12 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
         if (o.pairs && decision.named != "ambiguous") {
             R.pair = screen_pairs(R.scores, current.mean, rows, p_now);
             const auto single = std::find_if(R.scores.begin(), R.scores.end(), [&](const CandidateScore& c) { return c.name == decision.named; });
-            R.pair.reference_bic = single != R.scores.end() ? single->bic : R.bic_before;
-            if (!R.pair.a.empty() && R.pair.screen_bic - R.pair.reference_bic <= o.bic_threshold)
-                confirm_pair(baseline, rows, effects, seeds, o, cache, p_now, R.pair);
+            R.pair.screen_reference_bic = single != R.scores.end() ? single->bic : R.bic_before;
+            if (!R.pair.a.empty() && R.pair.screen_bic - R.pair.screen_reference_bic <= o.bic_threshold) {
+                const AddedEffect named{single != R.scores.end() ? &find_candidate(single->name) : nullptr,
+                                        single != R.scores.end() ? single->strength : 0.0};
+                confirm_pair(baseline, rows, effects, seeds, o, cache, p_now, named.candidate ? &named : nullptr, R.bic_before, R.pair);
+            }
         }
         if (R.pair.named) {
             const PairSearch& P = R.pair;

@@ -76,15 +76,17 @@ struct CandidateScore {
 ///   screen   p_ab(s_a, s_b) = p_a(s_a) + p_b(s_b) - p_now  (additive, no new runs), both strengths fitted by
 ///            joint_refit from the single fits; BIC with two strengths more than the model going in; a pair fitted
 ///            with a member at its grid's zero is that member's partner alone, not a pair;
-///   confirm  the best pair by the screen, when its BIC is below the reference (the round's named single, else the
-///            model going in) by the naming threshold: simulated at the screen's strengths and, if it still beats the
-///            reference there, refitted jointly in simulated runs from them (joint_refit);
-///   name     the pair in the single's place when the simulated fit's BIC is still below the reference by the
+///   confirm  the best pair by the screen, when its BIC is below the round's named single's (interpolated), else the
+///            model going in's, by the naming threshold: simulated at the screen's strengths and, if it beats the
+///            reference in runs there (the single simulated at its strength: the runs its own confirmation makes),
+///            refitted jointly in simulated runs from them (joint_refit);
+///   name     the pair in the single's place when the simulated fit's BIC is still below that reference by the
 ///            threshold. Its strengths carry no interval and no leave-one-soil-out error (the verdict says so).
 struct PairSearch {
     std::string a, b;                    ///< the best pair by the screen ("": fewer than two candidates to pair)
     double screen_strength_a = NAN, screen_strength_b = NAN, screen_rmse_deg = NAN, screen_bic = NAN;
-    double reference_bic = NAN;          ///< what the pair must beat
+    double screen_reference_bic = NAN;   ///< what the screen must beat: the named single's interpolated BIC, else bic_before
+    double reference_bic = NAN;          ///< what the simulated pair must beat: the named single's BIC in new runs, else bic_before
     bool simulated = false;              ///< the screen passed: the joint refit was run
     double strength_a = NAN, strength_b = NAN, rmse_deg = NAN, bic = NAN;
     int passes = 0;                      ///< of the joint refit (0: the screen's point did not beat the reference)

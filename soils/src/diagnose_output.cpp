@@ -58,6 +58,7 @@ nlohmann::json pair_json(const PairSearch& P) {
     return {{"pair", {P.a, P.b}},
             {"screen", {{"strengths", {num(P.screen_strength_a), num(P.screen_strength_b)}}, {"rmse_deg", num(P.screen_rmse_deg)},
                         {"bic", num(P.screen_bic)}}},
+            {"screen_reference_bic", num(P.screen_reference_bic)},
             {"reference_bic", num(P.reference_bic)},
             {"simulated", P.simulated ? json{{"strengths", {num(P.strength_a), num(P.strength_b)}}, {"rmse_deg", num(P.rmse_deg)},
                                              {"bic", num(P.bic)}, {"passes", P.passes}}
@@ -239,10 +240,11 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
             const PairSearch& P = R.pair;
             md << "\nPairs (additive screen from the single fits, no new runs): best " << P.a << " " << fmt("%.3g", P.screen_strength_a)
                << " + " << P.b << " " << fmt("%.3g", P.screen_strength_b) << ", RMSE " << fmt("%.2f", P.screen_rmse_deg) << "°, BIC "
-               << fmt("%+.1f", P.screen_bic - P.reference_bic) << " against the round's best model";
+               << fmt("%+.1f", P.screen_bic - P.screen_reference_bic) << " against the round's best model";
             if (P.simulated)
                 md << "; simulated joint refit (" << P.passes << " passes): " << fmt("%.3g", P.strength_a) << " + " << fmt("%.3g", P.strength_b)
-                   << ", RMSE " << fmt("%.2f", P.rmse_deg) << "°, BIC " << fmt("%+.1f", P.bic - P.reference_bic) << (P.named ? ": named" : ": not named");
+                   << ", RMSE " << fmt("%.2f", P.rmse_deg) << "°, BIC " << fmt("%+.1f", P.bic - P.reference_bic)
+                   << " against it in new runs" << (P.named ? ": named" : ": not named");
             else
                 md << ": above " << fmt("%g", d.bic_threshold) << ", not simulated";
             md << ".\n";

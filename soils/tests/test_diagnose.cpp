@@ -118,7 +118,7 @@ Diagnosis run(const std::vector<AddedEffect>& hidden, int rounds, unsigned long 
         if (!R.pair.a.empty())
             BOOST_TEST_MESSAGE("    pair screen: " << R.pair.a << " " << R.pair.screen_strength_a << " + " << R.pair.b << " "
                                                    << R.pair.screen_strength_b << " rmse " << R.pair.screen_rmse_deg << " BIC "
-                                                   << R.pair.screen_bic - R.pair.reference_bic << " vs the round's best; simulated "
+                                                   << R.pair.screen_bic - R.pair.screen_reference_bic << " vs the round's best; simulated "
                                                    << R.pair.simulated << " (" << R.pair.strength_a << ", " << R.pair.strength_b
                                                    << ", rmse " << R.pair.rmse_deg << ", BIC " << R.pair.bic - R.pair.reference_bic
                                                    << ") named " << R.pair.named);
