@@ -51,6 +51,8 @@ std::vector<double> predict_at(const CandidateScore& c, double s) {
     return out;
 }
 
+bool at_grid_zero(double strength, const std::vector<double>& grid) { return strength == 0 && grid.front() == 0; }
+
 std::vector<AddedEffect> named_effects(const DiagnosisRound& R) {
     if (!names_an_effect(R)) return {};
     if (R.pair.named) return {{&find_candidate(R.pair.a), R.pair.strength_a}, {&find_candidate(R.pair.b), R.pair.strength_b}};
@@ -244,8 +246,19 @@ void confirm_pair(const ReposeConfig& baseline, const std::vector<Condition>& ro
     P.passes = J.passes;
     P.rmse_deg = J.rmse_deg;
     P.bic = bic_of(J.prediction_deg);
-    const bool both = !(P.strength_a == 0 && A.grid.front() == 0) && !(P.strength_b == 0 && B.grid.front() == 0);
+    const bool both = !at_grid_zero(P.strength_a, A.grid) && !at_grid_zero(P.strength_b, B.grid);
     P.named = both && P.bic - P.reference_bic <= o.bic_threshold;  // a member refitted to zero: the single suffices
+}
+
+/// "; <what> lies wholly / reaches outside the plausible ..." for a strength not inside its candidate's range, else "".
+std::string plausibility_clause(const Candidate& c, double strength, double low, double high, const std::string& what) {
+    const Plausibility where = plausibility(c, strength, low, high);
+    if (where == Plausibility::inside) return "";
+    return "; " + what + (where == Plausibility::outside ? " lies wholly" : " reaches") + " outside the plausible " +
+           fmt("%g", c.plausible.low) + "–" + fmt("%g", c.plausible.high) + " " + c.unit + " (" + c.plausible.yardstick + ")" +
+           (where == Plausibility::outside ? ": a fit only at an implausible strength says that something else is missing or "
+                                             "that the mapping from conditions is wrong"
+                                           : "");
 }
 
 /// One clause for the verdict.
@@ -438,25 +451,28 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
         }
         const NamingDecision decision = decide(tried, o.bic_threshold, R.gap_before_deg, sigma);
         R.indistinguishable = decision.indistinguishable;
+        // what a naming round adds, confirmed in new runs: the model going on
+        const auto add_and_confirm = [&](DiagnosisRound& round, const std::vector<AddedEffect>& added) {
+            effects.insert(effects.end(), added.begin(), added.end());
+            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + round.named_effect, o.progress, false, true);
+            round.after_deg = current.mean;
+            round.gap_after_deg = rmse(rows, current.mean);
+        };
         if (o.pairs && decision.named != "ambiguous") {
             R.pair = screen_pairs(R.scores, current.mean, rows, p_now);
             const auto single = std::find_if(R.scores.begin(), R.scores.end(), [&](const CandidateScore& c) { return c.name == decision.named; });
-            R.pair.screen_reference_bic = single != R.scores.end() ? single->bic : R.bic_before;
+            const bool has_single = single != R.scores.end();  // the decision named a candidate
+            R.pair.screen_reference_bic = has_single ? single->bic : R.bic_before;
             if (!R.pair.a.empty() && R.pair.screen_bic - R.pair.screen_reference_bic <= o.bic_threshold) {
-                const AddedEffect named{single != R.scores.end() ? &find_candidate(single->name) : nullptr,
-                                        single != R.scores.end() ? single->strength : 0.0};
-                confirm_pair(baseline, rows, effects, seeds, o, cache, p_now, named.candidate ? &named : nullptr, R.bic_before, R.pair);
+                const AddedEffect named = has_single ? AddedEffect{&find_candidate(single->name), single->strength} : AddedEffect{};
+                confirm_pair(baseline, rows, effects, seeds, o, cache, p_now, has_single ? &named : nullptr, R.bic_before, R.pair);
             }
         }
         if (R.pair.named) {
             const PairSearch& P = R.pair;
             R.named_effect = P.a + "+" + P.b;
             R.delta_bic = P.bic - R.bic_before;
-            effects.push_back({&find_candidate(P.a), P.strength_a});
-            effects.push_back({&find_candidate(P.b), P.strength_b});
-            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + R.named_effect, o.progress, false, true);
-            R.after_deg = current.mean;
-            R.gap_after_deg = rmse(rows, current.mean);
+            add_and_confirm(R, named_effects(R));
             R.joint = effects;
             R.joint_passes = P.passes;
             R.joint_after_deg = current.mean;
@@ -468,12 +484,8 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                         (decision.named == "none" ? std::string("the model going in") : "the best single, " + decision.named) +
                         ", delta BIC " + fmt("%.1f", R.delta_bic) + "; gap " + fmt("%.2f", R.gap_before_deg) + " -> " +
                         fmt("%.2f", R.gap_after_deg) + " deg in new runs; no interval or held-out error for a pair's strengths";
-            for (const AddedEffect& e : named_effects(R)) {
-                const Plausibility where = plausibility(*e.candidate, e.strength, NAN, NAN);
-                if (where != Plausibility::inside)
-                    R.verdict += "; " + e.candidate->name + " at " + fmt("%.3g", e.strength) + " lies outside the plausible " +
-                                 fmt("%g", e.candidate->plausible.low) + "–" + fmt("%g", e.candidate->plausible.high) + " " + e.candidate->unit;
-            }
+            for (const AddedEffect& e : named_effects(R))
+                R.verdict += plausibility_clause(*e.candidate, e.strength, NAN, NAN, e.candidate->name + " at " + fmt("%.3g", e.strength));
         } else if (decision.named == "none" || decision.named == "ambiguous") {
             R.named_effect = decision.named;
             R.verdict = decision.reason;
@@ -492,10 +504,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
             R.strength_low = best->strength_low;
             R.strength_high = best->strength_high;
             R.delta_bic = best->delta_bic;
-            effects.push_back({&find_candidate(best->name), best->strength});
-            current = run_model(baseline, rows, effects, seeds, o.jobs, cache, "confirm " + best->name, o.progress, false, true);
-            R.after_deg = current.mean;
-            R.gap_after_deg = rmse(rows, current.mean);
+            add_and_confirm(R, named_effects(R));
             R.verdict = best->name + " at " + fmt("%.4g", best->strength) + ": delta BIC " + fmt("%.1f", best->delta_bic) +
                         ", LOSO RMSE " + fmt("%.2f", best->loso_rmse_deg) + " deg; gap " + fmt("%.2f", R.gap_before_deg) +
                         " -> " + fmt("%.2f", R.gap_after_deg) + " deg in new runs" +
@@ -505,17 +514,10 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                                       " BIC units): the held-out error decides; a condition that moves one and not the other "
                                       "would settle it"
                                 : std::string());
-            const Candidate& named = find_candidate(best->name);
-            const Plausibility where = plausibility(named, best->strength, best->strength_low, best->strength_high);
-            if (where != Plausibility::inside)
-                R.verdict += std::string("; its strength ") + (where == Plausibility::outside ? "lies wholly" : "reaches") +
-                             " outside the plausible " + fmt("%g", named.plausible.low) + "–" + fmt("%g", named.plausible.high) + " " +
-                             named.unit + " (" + named.plausible.yardstick + ")" +
-                             (where == Plausibility::outside ? ": a fit only at an implausible strength says that something "
-                                                               "else is missing or that the mapping from conditions is wrong"
-                                                             : "");
+            R.verdict += plausibility_clause(find_candidate(best->name), best->strength, best->strength_low, best->strength_high, "its strength");
         }
-        if (names_an_effect(R) && effects.size() >= (R.pair.named ? 3u : 2u) && o.joint) {
+        // effects named in earlier rounds: refit them together with this round's (a pair alone was already fitted jointly)
+        if (names_an_effect(R) && !R.effects.empty() && o.joint) {
             std::vector<std::vector<double>> grids;
             std::vector<double> start;
             for (const AddedEffect& e : effects) grids.push_back(e.candidate->grid), start.push_back(e.strength);
@@ -529,7 +531,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
             std::vector<AddedEffect> kept;
             for (std::size_t k = 0; k < effects.size(); ++k) {
                 moved += (k ? ", " : "") + effects[k].candidate->name + " " + fmt("%.3g", effects[k].strength) + " -> " + fmt("%.3g", J.strengths[k]);
-                if (J.strengths[k] == 0 && grids[k].front() == 0) moved += " (dropped: the joint fit needs none of it)";
+                if (at_grid_zero(J.strengths[k], grids[k])) moved += " (dropped: the joint fit needs none of it)";
                 else kept.push_back({effects[k].candidate, J.strengths[k]});
             }
             effects = kept;

@@ -130,6 +130,8 @@ struct DiagnosisRound {
 
 /// Whether the round named an effect (and added it): not "none", not "ambiguous".
 inline bool names_an_effect(const DiagnosisRound& R) { return R.named_effect != "none" && R.named_effect != "ambiguous"; }
+/// A strength fitted to its grid's zero (the effect off): an effect the fit does not need.
+bool at_grid_zero(double strength, const std::vector<double>& grid);
 /// The effects a naming round added: one, or the pair (its joint strengths).
 std::vector<AddedEffect> named_effects(const DiagnosisRound& R);
 

@@ -24,8 +24,7 @@ PairSearch screen_pairs(const std::vector<CandidateScore>& scores, const std::ve
             };
             // the screen costs no runs, so it may take many passes: converged to 1e-4 of each grid's range
             const JointRefit J = joint_refit({A.grid, B.grid}, {A.strength, B.strength}, additive, rows, 50, 1e-4);
-            const bool both = !(J.strengths[0] == 0 && A.grid.front() == 0) && !(J.strengths[1] == 0 && B.grid.front() == 0);
-            if (!both) continue;  // a member fitted to zero: the pair is its other member alone
+            if (at_grid_zero(J.strengths[0], A.grid) || at_grid_zero(J.strengths[1], B.grid)) continue;  // the other member alone
             double sse = 0;
             for (std::size_t r = 0; r < n; ++r) sse += (rows[r].angle_deg - J.prediction_deg[r]) * (rows[r].angle_deg - J.prediction_deg[r]);
             const double bic = bic_unknown_noise(sse, n, p_now + 2);
