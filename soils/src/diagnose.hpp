@@ -15,7 +15,9 @@
 //               Kass & Raftery 1995) and its LOSO error is below the current model's RMSE (it predicts soils it
 //               was not fitted to); rivals within 2 BIC units that predict the conditions alike within the
 //               data's noise make the verdict "ambiguous"; between rivals that predict differently the lower
-//               LOSO error decides, among those that pass the threshold themselves; otherwise "none";
+//               LOSO error decides, among those that pass the threshold themselves; otherwise "none"; and the
+//               name stands only if the new runs at s* pass the threshold too (the interpolant's minimum over
+//               noisy runs is biased low: confirm_in_runs);
 //   gap         RMSE over conditions of the current model, before; after, from new runs at s* (not the
 //               interpolant).
 // Rounds repeat with the named effect kept at its strength, until no candidate passes or `max_rounds`; from the
@@ -115,8 +117,13 @@ struct DiagnosisRound {
     std::vector<std::string> indistinguishable;  ///< with "ambiguous": the candidates these data cannot tell apart
     double strength = NAN, delta_bic = NAN;  ///< strength: NaN for a pair (its strengths are in `joint`)
     double strength_low = NAN, strength_high = NAN;  ///< the named strength's 95 % likelihood interval
-    std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none)
+    std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none named)
     double gap_after_deg = NAN;
+    /// Step 7 of the naming rule (confirm_in_runs): the BIC of those new runs against the model going in; above
+    /// the threshold the name is withdrawn (named_effect "none", `not_confirmed` the candidate; after_deg and
+    /// gap_after_deg stay, as the runs that decided) and the model going on is the one that came in.
+    double confirmed_delta_bic = NAN;
+    std::string not_confirmed;
     /// With a second or later named effect and DiagnoseOptions::joint: every named strength refitted together
     /// (joint_refit), the model going on is the refitted one, and an effect refitted to its grid's zero is dropped.
     std::vector<AddedEffect> joint;         ///< the effects after the joint refit (empty: none was made)

@@ -110,6 +110,8 @@ nlohmann::json to_json(const Diagnosis& d) {
                           {"delta_bic", num(R.delta_bic)},
                           {"gap_before_deg", R.gap_before_deg},
                           {"gap_after_deg", num(R.gap_after_deg)},
+                          {"confirmed_delta_bic", num(R.confirmed_delta_bic)},
+                          {"not_confirmed", R.not_confirmed},
                           {"verdict", R.verdict},
                           {"largest_disagreement",
                            {{"soil", rows[i].soil}, {"moisture_pct", rows[i].moisture_pct}, {"measured_deg", rows[i].angle_deg},

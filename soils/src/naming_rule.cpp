@@ -42,8 +42,10 @@ NamingDecision decide(const std::vector<RuleCandidate>& tried, double bic_thresh
     std::stable_sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->bic < y->bic; });
     const RuleCandidate& b = *order.front();
     if (b.delta_bic > bic_threshold) {
-        d.reason = "none: the best candidate, " + b.name + ", lowers BIC by " + fmt("%.1f", -b.delta_bic) + ", less than the " +
-                   fmt("%.0f", -bic_threshold) + " that strong evidence needs; stop";
+        const std::string evidence = fmt("%.0f", -bic_threshold) + " that strong evidence needs; stop";
+        d.reason = "none: the best candidate, " + b.name +
+                   (b.delta_bic <= 0 ? ", lowers BIC by " + fmt("%.1f", -b.delta_bic) + ", less than the " + evidence
+                                     : ", raises BIC by " + fmt("%.1f", b.delta_bic) + ", against a fall of the " + evidence);
         return d;
     }
     std::vector<const RuleCandidate*> close;
@@ -82,6 +84,17 @@ NamingDecision decide(const std::vector<RuleCandidate>& tried, double bic_thresh
         d.rival = rival->name;
         d.rival_separation = expected_separation(named->prediction_deg, rival->prediction_deg, sigma);
     }
+    return d;
+}
+
+NamingDecision confirm_in_runs(NamingDecision d, double delta_bic_interpolated, double delta_bic_runs, double bic_threshold) {
+    if (d.named == "none" || d.named == "ambiguous" || delta_bic_runs <= bic_threshold) return d;
+    d.unconfirmed = d.named;
+    d.named = "none";
+    d.reason = "none: " + d.unconfirmed + " passed on the interpolant between grid points (delta BIC " +
+               fmt("%.1f", delta_bic_interpolated) + ") but not in new runs at its strength (" +
+               (std::isnan(delta_bic_runs) ? std::string("they went unstable") : "delta BIC " + fmt("%.1f", delta_bic_runs)) +
+               ", the threshold " + fmt("%g", bic_threshold) + "): not confirmed; stop";
     return d;
 }
 

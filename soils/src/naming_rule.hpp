@@ -22,7 +22,11 @@
 //      better (lower LOSO RMSE): then that one (a close candidate failing the threshold is mentioned, never
 //      named, and never blocks b);
 //   6. if the named one's LOSO RMSE is not below the current model's RMSE: "none" (it fits, but does not
-//      predict soils it was not fitted to).
+//      predict soils it was not fitted to);
+//   7. after the named one is simulated at its strength (new runs, the diagnosis's seeds): its BIC in those runs
+//      against the model going in must pass the threshold too, else "none" (confirm_in_runs). Steps 2-6 score an
+//      interpolant between grid points, and the lowest point of a curve through noisy runs sits below the curve
+//      (the winner's curse); a run at the chosen strength was not chosen for its noise.
 #pragma once
 
 #include <string>
@@ -42,6 +46,7 @@ struct NamingDecision {
     std::string rival;                           ///< a close candidate that was not named ("" if none)
     double rival_separation = 0;                 ///< E(named or b, rival)
     std::string reason;                          ///< one sentence: why this name, or why none
+    std::string unconfirmed;                     ///< step 7: the name its new runs did not confirm ("" if none)
 };
 
 /// E(a, b) = n ln(1 + D/n) with D = sum ((a_i - b_i) / sigma_i)^2 (the header's formula).
@@ -57,5 +62,10 @@ std::vector<double> diagnose_noise_sd(const std::vector<double>& sim_sd, int see
 /// The rule of the header. `gap_before_deg`: the current model's RMSE; `sigma`: per condition.
 NamingDecision decide(const std::vector<RuleCandidate>& tried, double bic_threshold, double gap_before_deg,
                       const std::vector<double>& sigma);
+
+/// Step 7: `d` named an effect; `delta_bic_runs` is its BIC in new runs at its strength minus the model going in's
+/// (NaN: the runs went unstable). Returns `d` if that passes `bic_threshold`, else "none" with `unconfirmed` set.
+/// A decision that named nothing is returned as it is.
+NamingDecision confirm_in_runs(NamingDecision d, double delta_bic_interpolated, double delta_bic_runs, double bic_threshold);
 
 }  // namespace soildem

@@ -1,7 +1,8 @@
 // The naming rule (soils/src/naming_rule.hpp) case by case, on hand-made scores: a clear winner, no effect, a
 // rival under the threshold that must not block the winner, a tie told apart by the held-out error, a tie the
-// data cannot tell apart (ambiguous), a winner that does not predict held-out soils, nothing tried; and the
-// expected separation against its closed form; the strength's likelihood interval against a quadratic SSE's.
+// data cannot tell apart (ambiguous), a winner that does not predict held-out soils, nothing tried, a name its
+// new runs do not confirm; and the expected separation against its closed form; the strength's likelihood
+// interval against a quadratic SSE's.
 #define BOOST_TEST_MODULE naming_rule
 #include <boost/test/unit_test.hpp>
 
@@ -82,6 +83,28 @@ BOOST_AUTO_TEST_CASE(nothing_tried_names_nothing) {
     const auto d = decide({}, -6, 6, kSigma);
     BOOST_TEST(d.named == "none");
     BOOST_TEST(d.reason == "no candidate could be tried");
+}
+
+BOOST_AUTO_TEST_CASE(a_name_its_new_runs_do_not_confirm_is_withdrawn) {
+    const auto named = decide({cand("walls", -9.7, 3, 4)}, -6, 6, kSigma);
+    BOOST_TEST(named.named == "walls");
+    // scenario B's second round: 14 conditions, gap 3.03 -> 2.53 deg in the new runs, one strength more:
+    // 14 ln(2.53^2 / 3.03^2) + ln 14 = -2.40, short of -6
+    const double runs = 14 * std::log(2.53 * 2.53 / (3.03 * 3.03)) + std::log(14.0);
+    BOOST_TEST(runs == -2.40, boost::test_tools::tolerance(0.01));
+    const auto d = confirm_in_runs(named, -9.7, runs, -6);
+    BOOST_TEST(d.named == "none");
+    BOOST_TEST(d.unconfirmed == "walls");
+    BOOST_TEST(d.reason.find("not confirmed") != std::string::npos, d.reason);
+    BOOST_TEST(confirm_in_runs(named, -9.7, std::nan(""), -6).named == "none");  // unstable runs confirm nothing
+    // runs that pass, down to the threshold itself, leave the name as it was
+    BOOST_TEST(confirm_in_runs(named, -9.7, -6.0, -6).named == "walls");
+    BOOST_TEST(confirm_in_runs(named, -9.7, -6.0, -6).unconfirmed.empty());
+    BOOST_TEST(confirm_in_runs(named, -9.7, -12.0, -6).reason == named.reason);
+    // a decision that named nothing is not touched
+    const auto tie = decide({cand("rolling", -10, 3, 3.0), cand("walls", -9, 2, 3.3)}, -6, 6, kSigma);
+    BOOST_TEST(confirm_in_runs(tie, -10, 0, -6).named == "ambiguous");
+    BOOST_TEST(confirm_in_runs(decide({}, -6, 6, kSigma), 0, 0, -6).unconfirmed.empty());
 }
 
 BOOST_AUTO_TEST_CASE(likelihood_interval_of_a_quadratic_misfit) {
