@@ -9,7 +9,22 @@ foreach(part RANGE ${last_part})
   list(APPEND protocol_parts ${file})
 endforeach()
 
+# What build_info.cpp records in every run file (build_info.hpp): generated here, included by that file alone, so a
+# change of flags recompiles one file, not the protocols.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+get_directory_property(project_options DIRECTORY ${CMAKE_SOURCE_DIR} COMPILE_OPTIONS)
+string(JOIN " " build_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${project_options})
+string(STRIP "${build_flags}" build_flags)
+if(SOILDEM_NATIVE)
+  set(build_native 1)
+else()
+  set(build_native 0)
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_info_values.hpp CONTENT
+  "#define SOILDEM_BUILD_COMPILER \"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"\n#define SOILDEM_BUILD_TYPE \"${CMAKE_BUILD_TYPE}\"\n#define SOILDEM_BUILD_FLAGS \"${build_flags}\"\n#define SOILDEM_BUILD_NATIVE ${build_native}\n")
+
 add_library(soildem_repose
+  build_info.cpp
   config.cpp
   measure.cpp
   repose.cpp
@@ -21,6 +36,7 @@ add_library(soildem_repose
   peer_table.cpp
   ${protocol_parts})
 target_compile_definitions(soildem_repose PRIVATE SOILDEM_PROTOCOL_PARTS=${SOILDEM_PROTOCOL_PARTS})
+set_source_files_properties(build_info.cpp PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR})
 # For profiling and benchmark builds only: compile the protocol of these models alone (a minute instead of
 # eight), e.g. -DSOILDEM_ONLY_MODELS=HSD-mindlin-linear-C,LSD-coulomb-constant-none (laws' names, rolling
 # "none" spelled out). Every other model is refused at run time with the reason. The tests need all models.

@@ -1,4 +1,5 @@
 #include "output.hpp"
+#include "build_info.hpp"
 
 #include <hdf5.h>
 
@@ -64,6 +65,7 @@ nlohmann::json result_json(const ReposeResult& r) {
     j["threads"] = r.threads;
     j["neighbour_rebuilds"] = r.neighbour_rebuilds;
     j["neighbour_pairs"] = r.neighbour_pairs;
+    j["build"] = build_label();  // which build made it (build_info.hpp): a resume across builds is refused
     j["contacts"] = r.contacts;
     if (r.benchmark_wall_time > 0) {
         j["benchmark_wall_time_s"] = r.benchmark_wall_time;

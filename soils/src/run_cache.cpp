@@ -1,5 +1,6 @@
 #include "run_cache.hpp"
 
+#include "repose/build_info.hpp"
 #include "repose/engine.hpp"
 #include "repose/repose.hpp"
 #include "run_lock.hpp"
@@ -103,7 +104,9 @@ void RunCache::read_new_lines() {
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
         const auto j = nlohmann::json::parse(line, nullptr, false);
+        ++lines_read_;
         if (!is_record(j)) continue;
+        require_same_build(j, "run journal " + file_ + ", line " + std::to_string(lines_read_));
         const auto number = [&](const char* name) { return j.contains(name) && j[name].is_number() ? j[name].get<double>() : NAN; };
         const std::string key = j["key"];
         Entry e{j["angle_deg"].is_null() ? NAN : j["angle_deg"].get<double>(), j.value("heap_state", std::string()),
@@ -183,7 +186,7 @@ void RunCache::store(const std::string& key, double angle, const std::string& st
     ++made_;
     if (file_.empty()) return;
     if (shared_) own_lines_.insert(key);  // read back by refresh(), which only a shared journal does
-    nlohmann::json line{{"key", key}, {"angle_deg", angle}, {"heap_state", state}};
+    nlohmann::json line{{"key", key}, {"angle_deg", angle}, {"heap_state", state}, {"build", build_label()}};
     if (std::isfinite(cost.particle_steps)) line["particle_steps"] = cost.particle_steps;
     if (std::isfinite(cost.wall_s)) line["wall_s"] = cost.wall_s;
     if (std::isfinite(health.spilled_fraction)) line["spilled_fraction"] = health.spilled_fraction;

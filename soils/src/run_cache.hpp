@@ -88,6 +88,7 @@ private:
     bool shared_ = false, complete_only_ = false;
     Shard shard_{};
     std::size_t read_to_ = 0, duplicates_ = 0;  // bytes of the journal read; lines repeating a key
+    std::size_t lines_read_ = 0;                // lines of the journal read (for a refusal's message)
     std::set<std::string> own_lines_;            // written by store(), not yet read back
     struct Entry {
         double angle;

@@ -1,5 +1,6 @@
 #include "sweep.hpp"
 
+#include "repose/build_info.hpp"
 #include "repose/output.hpp"
 #include "repose/repose.hpp"
 #include "run_lock.hpp"
@@ -93,6 +94,7 @@ bool finished(const fs::path& json_path, const ReposeConfig& c, nlohmann::json& 
     } catch (const std::exception&) {
         return false;  // unreadable: run again (writes are atomic, so this is not a half-written result)
     }
+    require_same_build(out, json_path.string());  // whatever its parameters: a sweep is not resumed across builds
     nlohmann::json want = to_json(c), have = out.value("parameters", nlohmann::json());
     want["numerics"].erase("progress");
     have["numerics"].erase("progress");

@@ -1,7 +1,7 @@
 // Sweep bookkeeping: shards partition the plan; resume runs nothing twice and loses nothing; a run whose
 // summary is gone is redone; sharded folders merge to the same set as an unsharded sweep. And the run pool
 // under sweeps, calibration and diagnosis: every job once; after a failure nothing new starts, then it is rethrown.
-// A calibration given a journal resumes from it.
+// A calibration given a journal resumes from it. Nothing resumes across builds.
 #define BOOST_TEST_MODULE sweep
 #include <boost/test/unit_test.hpp>
 
@@ -9,6 +9,7 @@
 #include "soils/src/run_pool.hpp"
 #include "soils/src/run_cache.hpp"
 #include "soils/src/sweep.hpp"
+#include "repose/build_info.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -154,4 +155,58 @@ BOOST_AUTO_TEST_CASE(run_costs_sum_what_is_known) {
     total += RunCost{3e6, NAN};
     BOOST_TEST(total.particle_steps == 4e6);
     BOOST_TEST(total.wall_s == 3.0);
+}
+
+// Every run file records the build that made it (repose/build_info.hpp), and nothing resumes across builds: a sweep
+// whose run summary, or a journal whose line, another build made is refused with both builds named; a file from
+// before builds were recorded is taken as it always was. The label is checked against this test's own compiler.
+BOOST_AUTO_TEST_CASE(runs_are_not_resumed_across_builds) {
+#if defined(__GNUC__) && !defined(__clang__)
+    BOOST_TEST(build_info().compiler ==
+               "GNU " + std::to_string(__GNUC__) + "." + std::to_string(__GNUC_MINOR__) + "." + std::to_string(__GNUC_PATCHLEVEL__));
+#endif
+    BOOST_TEST(build_info().pair_loop == "scalar");
+    BOOST_TEST(build_info().flags.find("-fno-math-errno") != std::string::npos, build_info().flags);  // the project's option
+    const auto refusal = [](const std::function<void()>& f) {
+        try {
+            f();
+        } catch (const InvalidParameter& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    // a journal: this build's lines and older lines without a build are taken; another build's line is refused
+    const fs::path journal = fs::temp_directory_path() / "soildem_test_build_runs.jsonl";
+    fs::remove(journal);
+    std::ofstream(journal) << R"({"key":"old","angle_deg":21.5,"heap_state":"heap"})" << "\n";
+    {
+        RunCache cache(journal.string());
+        double angle = 0;
+        std::string state;
+        BOOST_TEST(cache.find("old", angle, state));
+        BOOST_TEST(angle == 21.5);
+        cache.store("new", 30.25, "heap");
+    }
+    std::vector<std::string> lines;
+    std::ifstream in(journal);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    BOOST_TEST_REQUIRE(lines.size() == 2u);
+    BOOST_TEST(nlohmann::json::parse(lines[1])["build"] == build_label());
+    BOOST_TEST(refusal([&] { RunCache again(journal.string()); }).empty());
+    std::ofstream(journal, std::ios::app) << R"({"key":"foreign","angle_deg":25.0,"heap_state":"heap","build":"GNU 99.0.0, Release (-O3), generic x86-64, pair loop avx512"})" << "\n";
+    const std::string journal_refusal = refusal([&] { RunCache again(journal.string()); });
+    BOOST_TEST(journal_refusal.find("line 3") != std::string::npos, journal_refusal);
+    BOOST_TEST(journal_refusal.find("'GNU 99.0.0") != std::string::npos, journal_refusal);
+    BOOST_TEST(journal_refusal.find(build_label()) != std::string::npos, journal_refusal);
+    fs::remove(journal);
+    // a sweep: a run summary of another build, whatever its parameters, stops the resume before any run is made
+    const fs::path root = fs::temp_directory_path() / "soildem_test_sweep_build";
+    fs::remove_all(root);
+    const auto plan = plan_sweep(two(), 1);
+    fs::create_directories(root / "runs");
+    std::ofstream(root / "runs" / (plan[1].stem + ".json")) << R"({"results":{"build":"GNU 99.0.0, Release (-O3), generic x86-64, pair loop avx512"},"parameters":{}})";
+    const std::string sweep_refusal = refusal([&] { run_sweep(tiny(), plan, root.string(), true, 1); });
+    BOOST_TEST(sweep_refusal.find(plan[1].stem + ".json: build 'GNU 99.0.0") != std::string::npos, sweep_refusal);
+    BOOST_TEST(!fs::exists(root / "runs" / (plan[0].stem + ".json")));  // nothing was run
+    fs::remove_all(root);
 }
