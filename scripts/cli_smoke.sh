@@ -88,6 +88,9 @@ fi
 if "$soildem" compare --help >/dev/null 2>&1; then
   check "compare refuses a folder without runs" refused "OLD = '$tmp/none' holds no run results" compare "$tmp/none" "$tmp/none"
 fi
+mkdir -p "$tmp/foreign/runs"
+echo '{"results": {"build": "GNU 99.0.0, Release (-O3), generic x86-64, pair loop avx512"}, "parameters": {}}' >"$tmp/foreign/runs/1.1.1_LSD-linear-constant_seed1.json"
+check "sweep --resume refuses a run summary of another build" refused "1.1.1_LSD-linear-constant_seed1.json: build 'GNU 99.0.0.*runs are resumed only by the build that made them" sweep --combos 1.1.1 --seeds 1 --resume --out "$tmp/foreign"
 check "repose refuses an unknown fill method" refused "protocol.fill = 'sand' is not a fill method (allowed: pour, layers, lattice)" repose --fill sand --out "$tmp/r.h5"
 check "repose refuses a pour rate of 0 by name" refused "protocol.pour_rate = 0" repose --config <(echo '{"protocol": {"pour_rate": 0}}') --out "$tmp/r.h5"
 check "repose refuses an energy tolerance of 0 by name" refused "numerics.energy_tolerance = 0" repose --energy-tolerance 0 --out "$tmp/r.h5"

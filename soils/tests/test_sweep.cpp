@@ -56,6 +56,7 @@ BOOST_AUTO_TEST_CASE(resume_and_merge) {
     const auto plan = plan_sweep(two(), 2);
     const SweepOutcome first = run_sweep(c, plan, (root / "whole").string(), true, 2);
     BOOST_TEST(first.ran == 4u);
+    BOOST_TEST(first.summaries[0]["results"]["build"] == build_label());  // every run file names its build
     const SweepOutcome again = run_sweep(c, plan, (root / "whole").string(), true, 2);
     BOOST_TEST(again.ran == 0u);
     BOOST_TEST(again.skipped == 4u);
