@@ -1,6 +1,7 @@
 #include "calibrate.hpp"
 
 #include "repose/output.hpp"
+#include "reach.hpp"
 #include "run_cache.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -252,7 +253,7 @@ std::string with_precision(double v, double spread) {
 }
 
 /// figures/calibration.png: one small panel per curve, the heaps' seeds' mean ± sd, the other points as open marks,
-/// the 42.7° cap of the 60 mm fill dashed.
+/// the test's largest angle (reach_deg: 42.7° for the paper's 60 mm fill) dashed.
 void write_calibration_figure(const std::string& dir, const std::vector<CalibrationCurve>& curves) {
     if (curves.empty()) return;
     std::filesystem::create_directories(dir + "/figures");
@@ -266,16 +267,18 @@ void write_calibration_figure(const std::string& dir, const std::vector<Calibrat
     }
     write_file_atomically(data, dat.str());
     const int cols = 6, rows = static_cast<int>((curves.size() + cols - 1) / cols);
+    char fmt_cap[16];  // the paper's geometry, which the study's scenarios keep
+    std::snprintf(fmt_cap, sizeof fmt_cap, "%.1f", reach_deg(ReposeConfig{}));
     gp << "set terminal pngcairo size 1500," << 230 * rows << " font 'sans,8' noenhanced\nset output '" << dir
        << "/figures/calibration.png.tmp'\nset multiplot layout " << rows << "," << cols
        << " title 'calibration curves: height-method angle [deg] against the cohesion parameter (filled: heaps, mean ± seeds sd; "
-          "open: columns or unstable; dashed: the 42.7 deg cap)'\nset yrange [0:46]\nset grid\nset key off\nset offsets graph 0.05, graph 0.05, 0, 0\nset samples 2\n";
+          "open: columns or unstable; dashed: the " << fmt_cap << " deg cap)'\nset yrange [0:46]\nset grid\nset key off\nset offsets graph 0.05, graph 0.05, 0, 0\nset samples 2\n";
     for (std::size_t n = 0; n < curves.size(); ++n) {
         const auto [lo, hi] = std::minmax_element(curves[n].values.begin(), curves[n].values.end());
         gp << (*lo > 0 && *hi > 20 * *lo ? "set logscale x\n" : "unset logscale x\n");  // the JKR grids span two decades
         gp << "set title '" << curves[n].id << " " << curves[n].combination << "'\nset xlabel '" << curves[n].parameter << "'\nplot '"
            << data << "' index " << n << " using 1:2:3 with yerrorlines pt 7 lc 1, '' index " << n
-           << " using 1:4 with points pt 6 lc 7, 42.7 with lines dt 2 lc 0\n";
+           << " using 1:4 with points pt 6 lc 7, " << fmt_cap << " with lines dt 2 lc 0\n";
     }
     gp << "unset multiplot\n";
     draw_with_gnuplot(dir + "/figures/calibration.png", gp.str(), {data});

@@ -8,10 +8,6 @@
 
 namespace soildem {
 
-double reach_deg(const ReposeConfig& c) {
-    return height_method_angle_deg(c.protocol.fill_height, c.geometry.base_diameter);
-}
-
 std::vector<ExcludedCondition> out_of_reach(const std::vector<Condition>& rows, double reach) {
     std::vector<ExcludedCondition> out;
     for (std::size_t i = 0; i < rows.size(); ++i) {

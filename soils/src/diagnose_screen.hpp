@@ -17,6 +17,7 @@
 //                what is diagnosed is then partly the test's failure, not the model's missing physics.
 #pragma once
 
+#include "reach.hpp"
 #include "conditions.hpp"
 #include "run_cache.hpp"
 
@@ -33,8 +34,6 @@ struct ExcludedCondition {
     std::string reason;
 };
 
-/// The largest height-method angle the baseline's geometry can show [deg]: atan(2 H_fill / D_base).
-double reach_deg(const ReposeConfig& baseline);
 
 /// The rows whose measured range lies wholly above `reach` [deg].
 std::vector<ExcludedCondition> out_of_reach(const std::vector<Condition>& rows, double reach);

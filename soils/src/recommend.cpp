@@ -1,6 +1,6 @@
 #include "recommend.hpp"
 
-#include "repose/measure.hpp"  // height_method_angle_deg
+#include "reach.hpp"
 #include "repose/output.hpp"   // write_file_atomically
 
 #include <gsl/gsl_cdf.h>
@@ -69,8 +69,7 @@ constexpr double kTie = 0.05;  // probabilities within this of the best are repo
 }  // namespace
 
 void write_recommendations(const std::string& dir, const std::vector<CellRecommendation>& recs, const std::string& scenario) {
-    const Geometry g;  // the paper's: a heap as tall as the cylinder's fill at most, arctan(2 H / D) = 42.7 deg
-    const double reach = height_method_angle_deg(g.cylinder_height, g.base_diameter);
+    const double reach = reach_deg(ReposeConfig{});  // the paper's geometry
     std::ostringstream md, csv;
     nlohmann::json j = nlohmann::json::array();
     md << "# Which combination for which soil: match probabilities\n\n"

@@ -1,11 +1,11 @@
 #include "report.hpp"
 #include "median.hpp"
 
+#include "reach.hpp"
 #include "recommend.hpp"
 
 #include "contact_laws/registry.hpp"
 #include "repose/config.hpp"
-#include "repose/measure.hpp"  // height_method_angle_deg
 #include "repose/output.hpp"
 
 #include <algorithm>
@@ -466,7 +466,9 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
             std::string reason;
             if (!c.all_heaps()) reason = "a column, not a heap, in " + std::to_string(c.collapsed_not) + " of " + std::to_string(c.height.n) + " seeds";
             else if (a_p < 0.85) reason = "the paper's own angle fails its criterion too";
-            else if (cell.angle_mean_deg > 42.7) reason = "measured above 42.7°, the most a standing column gives with D = 130 mm";
+            else if (cell.angle_mean_deg > reach_deg(ReposeConfig{}))
+                reason = "measured above " + fixed(reach_deg(ReposeConfig{})) + "°, the most a standing column gives with D = " +
+                         fixed(ReposeConfig{}.geometry.base_diameter * 1e3, 0) + " mm";
             else reason = "our angle is " + fixed(std::abs(c.height.mean - phi_p)) + "° " + (c.height.mean < phi_p ? "below" : "above") +
                           " the paper's (the paper's unreported settings differ from ours)";
             missed << "| " << n << " | " << id << " | " << fixed(c.height.mean) << " ± " << fixed(c.height.stddev) << " | "
@@ -567,9 +569,7 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
         gp << "set label " << lab++ << " '" << soil << "' at graph 1.01, first " << hi << " left font ',8'\n";
     }
     const std::string dat = (fig / "angles.dat.tmp").string();
-    // the test's largest angle: a heap as tall as the fill (a standing column), arctan(2 H_fill / D)
-    const Geometry paper_device;  // the paper's 60 mm cylinder on D = 130 mm
-    const double cap = height_method_angle_deg(paper_device.cylinder_height, paper_device.base_diameter);
+    const double cap = reach_deg(ReposeConfig{});  // the test's largest angle, on the paper's geometry
     gp << "set arrow from graph 0, first " << cap << " to graph 1, first " << cap << " nohead dt 2 lw 1.5 lc rgb '#444444' front\n"
        << "set label " << lab++ << " 'largest angle the test can give, " << fixed(cap, 1) << " deg' at graph 0.01, first " << cap + 1.2
        << " left font ',8' front\n";
