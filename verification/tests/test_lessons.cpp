@@ -6,6 +6,7 @@
 //   3. compared with the number printed in the lesson, on the line `**Answer N.k:** ... = <number> <unit>`:
 //      the text must be the computed value rounded to the digits it prints (half a unit of its last digit),
 //      so the day the code and the text disagree this suite fails.
+// Lesson 9 reads the committed Table 4 diagnosis (paper/diagnosis/), the code's own output.
 // The LAMMPS peer run of lesson 2 is data (peer-runs/lammps_*.csv, made by peer-runs/lammps_tsuji.sh).
 #define BOOST_TEST_MODULE lessons
 #include "common.hpp"
@@ -16,9 +17,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -466,4 +469,46 @@ BOOST_AUTO_TEST_CASE(lesson8_what_a_layer_is_worth) {
     const double step = (std::atan(2 * (h_mean + d) / D) - phi) * 180 / cf::pi;
     check_rel(step, 2 * d / D * std::pow(std::cos(phi), 2) * 180 / cf::pi, 0.05, "8.4 one more layer");
     check_text(step, L, "8.4");
+}
+
+BOOST_AUTO_TEST_CASE(lesson9_is_the_effect_real) {
+    const std::string L = "09-is-the-effect-real.md";
+    std::ifstream in(std::string(SOILDEM_PAPER_DIR) + "/diagnosis/table4_HSD-coulomb-linear_scenarioB/diagnosis.json");
+    BOOST_REQUIRE(in);
+    const auto round = nlohmann::json::parse(in).at("rounds").at(1);  // the committed diagnosis's round 2
+    BOOST_REQUIRE(round.at("not_confirmed") == "wall_friction");
+    const double n = static_cast<double>(round.at("before_deg").size());
+    BOOST_REQUIRE(n == 14);
+    const double r0 = round.at("gap_before_deg").get<double>(), r_runs = round.at("gap_after_deg").get<double>();
+    // 9.1 the diagnosis's BIC of its new runs against the closed form n ln(r1^2/r0^2) + ln n (Schwarz 1978), 1e-9
+    const double runs_bic = round.at("confirmed_delta_bic").get<double>();
+    check_rel(runs_bic, n * std::log(r_runs * r_runs / (r0 * r0)) + std::log(n), 1e-9, "9.1 the runs' delta BIC");
+    BOOST_TEST(runs_bic > -6);  // short of strong evidence: the reason the name was withdrawn
+    check_text(runs_bic, L, "9.1");
+    // 9.2 the RMSE the interpolant promised, r0 exp((dBIC - ln n)/(2n)), against the diagnosis's own rmse_deg, 1e-9
+    nlohmann::json walls;
+    for (const auto& c : round.at("candidates"))
+        if (c.at("name") == "wall_friction") walls = c;
+    BOOST_REQUIRE(walls.is_object());
+    const double promised = r0 * std::exp((walls.at("delta_bic").get<double>() - std::log(n)) / (2 * n));
+    check_rel(promised, walls.at("rmse_deg").get<double>(), 1e-9, "9.2 the interpolant's RMSE");
+    check_text(promised, L, "9.2");
+    // 9.3 the interpolant's noise variance at the fitted strength, between the grid points around it:
+    // (1 - t)^2 + t^2, against a Monte Carlo of two independent unit-variance grid points mixed (1 %)
+    const auto grid = walls.at("grid").get<std::vector<double>>();
+    const double s = walls.at("strength").get<double>();
+    const auto hi = std::upper_bound(grid.begin(), grid.end(), s);
+    BOOST_REQUIRE(hi != grid.begin() && hi != grid.end());
+    const double t = (s - *(hi - 1)) / (*hi - *(hi - 1));
+    const double fraction = (1 - t) * (1 - t) + t * t;
+    std::mt19937_64 rng(9);
+    std::normal_distribution<double> noise;
+    double sum2 = 0;
+    const int samples = 400000;
+    for (int k = 0; k < samples; ++k) {
+        const double mixed = (1 - t) * noise(rng) + t * noise(rng);
+        sum2 += mixed * mixed;
+    }
+    check_rel(sum2 / samples, fraction, 0.01, "9.3 Monte Carlo of the interpolated noise");
+    check_text(fraction, L, "9.3");
 }
