@@ -93,12 +93,14 @@ void add_diagnose_command(CLI::App& app) {
             for (const auto& e : d.excluded)
                 std::printf("left out: %s at %g %% moisture: %s\n", e.row.soil.c_str(), e.row.moisture_pct, e.reason.c_str());
             for (const auto& w : d.baseline_warnings) std::printf("warning: %s\n", w.c_str());
-            for (const auto& r : j["rounds"])
+            for (const auto& r : j["rounds"]) {
+                const bool withdrawn = !r["not_confirmed"].get<std::string>().empty();  // its runs are shown, not kept
                 std::printf("round: %-20s strength %-10s gap %.2f -> %s deg  (%s)\n", r["named_effect"].get<std::string>().c_str(),
                             r["strength"].is_null() ? "-" : std::to_string(r["strength"].get<double>()).c_str(),
                             r["gap_before_deg"].get<double>(),
-                            r["gap_after_deg"].is_null() ? "-" : std::to_string(r["gap_after_deg"].get<double>()).c_str(),
+                            withdrawn || r["gap_after_deg"].is_null() ? "-" : std::to_string(r["gap_after_deg"].get<double>()).c_str(),
                             r["verdict"].get<std::string>().c_str());
+            }
             std::printf("%s/diagnosis.md (%zu runs made, %zu reused, %.0f s)\n", o->out.c_str(), d.runs_made, d.runs_reused, d.wall_time_s);
         }
     });

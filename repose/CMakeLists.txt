@@ -10,18 +10,31 @@ foreach(part RANGE ${last_part})
 endforeach()
 
 # What build_info.cpp records in every run file (build_info.hpp): generated here, included by that file alone, so a
-# change of flags recompiles one file, not the protocols.
+# change of flags recompiles one file, not the protocols. The flags are those that can change a result (the build
+# type's and the project's, warnings left out), escaped for a C string and substituted once (@ONLY).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 get_directory_property(project_options DIRECTORY ${CMAKE_SOURCE_DIR} COMPILE_OPTIONS)
-string(JOIN " " build_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${project_options})
+set(build_flags_list ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${project_options})
+list(FILTER build_flags_list EXCLUDE REGEX "^-W")
+string(JOIN " " build_flags ${build_flags_list})
 string(STRIP "${build_flags}" build_flags)
+set(build_compiler "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+set(build_type "${CMAKE_BUILD_TYPE}")
+foreach(value build_flags build_compiler build_type)
+  string(REPLACE "\\" "\\\\" ${value} "${${value}}")
+  string(REPLACE "\"" "\\\"" ${value} "${${value}}")
+endforeach()
 if(SOILDEM_NATIVE)
   set(build_native 1)
 else()
   set(build_native 0)
 endif()
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_info_values.hpp CONTENT
-  "#define SOILDEM_BUILD_COMPILER \"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"\n#define SOILDEM_BUILD_TYPE \"${CMAKE_BUILD_TYPE}\"\n#define SOILDEM_BUILD_FLAGS \"${build_flags}\"\n#define SOILDEM_BUILD_NATIVE ${build_native}\n")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_info_values.hpp @ONLY CONTENT [=[
+#define SOILDEM_BUILD_COMPILER "@build_compiler@"
+#define SOILDEM_BUILD_TYPE "@build_type@"
+#define SOILDEM_BUILD_FLAGS "@build_flags@"
+#define SOILDEM_BUILD_NATIVE @build_native@
+]=])
 
 add_library(soildem_repose
   build_info.cpp

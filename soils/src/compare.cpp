@@ -17,12 +17,13 @@ namespace soildem {
 namespace {
 
 /// Whether two runs' results agree in every field both have, leaving out the fields that measure the machine
-/// rather than the physics and `collapsed`, whose meaning changed when heap_state came (a run file written
-/// before a new result field existed is still compared on the rest).
+/// rather than the physics, `build` (which build made it: comparing two builds is what compare is for), and
+/// `collapsed`, whose meaning changed when heap_state came (a run file written before a new result field existed
+/// is still compared on the rest).
 bool same_physics(const nlohmann::json& a, const nlohmann::json& b) {
     const nlohmann::json ra = a.value("results", nlohmann::json::object()), rb = b.value("results", nlohmann::json::object());
     for (const auto& [key, value] : ra.items()) {
-        if (is_timing_field(key) || key == "collapsed") continue;
+        if (is_timing_field(key) || key == "build" || key == "collapsed") continue;
         if (rb.contains(key) && rb[key] != value) return false;
     }
     return true;

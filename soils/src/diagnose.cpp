@@ -517,13 +517,15 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                                 : std::string());
             R.verdict += plausibility_clause(find_candidate(best->name), best->strength, best->strength_low, best->strength_high, "its strength");
         }
-        // step 7 of the naming rule: the new runs at the named strengths must pass the threshold too
+        // step 7 of the naming rule: the new runs at the named strength must pass the threshold too (a pair was named on
+        // simulated runs already: its delta BIC is theirs, recorded, not judged twice)
         if (names_an_effect(R)) {
             const int p = p_now + static_cast<int>(named_effects(R).size());
             R.confirmed_delta_bic = bic_unknown_noise(sse(rows, current.mean, all_rows(n)), n, p) - R.bic_before;
             NamingDecision as_named;
             as_named.named = R.named_effect;
-            const NamingDecision c = confirm_in_runs(as_named, R.delta_bic, R.confirmed_delta_bic, o.bic_threshold);
+            const NamingDecision c =
+                R.pair.named ? as_named : confirm_in_runs(as_named, R.delta_bic, R.confirmed_delta_bic, o.bic_threshold);
             if (c.unconfirmed.empty()) {
                 R.verdict += "; confirmed in new runs (delta BIC " + fmt("%.1f", R.confirmed_delta_bic) + ")";
             } else {  // the model going on is the one that came in
@@ -531,10 +533,6 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
                 R.named_effect = c.named;
                 R.verdict = c.reason + ". What it had promised: " + R.verdict;
                 R.strength = R.strength_low = R.strength_high = R.delta_bic = NAN;
-                R.joint.clear();
-                R.joint_passes = 0;
-                R.joint_after_deg.clear();
-                R.gap_joint_deg = NAN;
                 effects.resize(static_cast<std::size_t>(p_now));
                 current = going_in;
             }

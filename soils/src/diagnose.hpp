@@ -119,8 +119,8 @@ struct DiagnosisRound {
     double strength_low = NAN, strength_high = NAN;  ///< the named strength's 95 % likelihood interval
     std::vector<double> after_deg;          ///< per row, new runs with the named effect (empty if none named)
     double gap_after_deg = NAN;
-    /// Step 7 of the naming rule (confirm_in_runs): the BIC of those new runs against the model going in; above
-    /// the threshold the name is withdrawn (named_effect "none", `not_confirmed` the candidate; after_deg and
+    /// Step 7 of the naming rule (confirm_in_runs): the BIC of those new runs against the model going in; for a
+    /// single candidate above the threshold the name is withdrawn (a pair is named on simulated runs already) (named_effect "none", `not_confirmed` the candidate; after_deg and
     /// gap_after_deg stay, as the runs that decided) and the model going on is the one that came in.
     double confirmed_delta_bic = NAN;
     std::string not_confirmed;

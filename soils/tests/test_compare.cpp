@@ -16,12 +16,12 @@ namespace fs = std::filesystem;
 
 namespace {
 void write_run(const fs::path& dir, const std::string& id, const std::string& name, int seed, double angle,
-               double wall_time) {
+               double wall_time, const std::string& build = "GNU 12.2.0, Release (-O3), generic x86-64, pair loop scalar") {
     fs::create_directories(dir / "runs");
     const std::string stem = id + "_" + name + "_seed" + std::to_string(seed);
     const nlohmann::json j{{"combination", name}, {"id", id}, {"seed", seed}, {"stem", stem},
                            {"results", {{"angle_height_deg", angle}, {"angle_fit_deg", angle - 1}, {"collapsed", true},
-                                        {"steps", 1000}, {"wall_time_s", wall_time}}}};
+                                        {"steps", 1000}, {"wall_time_s", wall_time}, {"build", build}}}};
     write_file_atomically((dir / "runs" / (stem + ".json")).string(), j.dump());
 }
 }  // namespace
@@ -34,10 +34,10 @@ BOOST_AUTO_TEST_CASE(compare_two_hand_made_folders) {
     write_run(root / "old", "1.2.2", "LSD-coulomb-linear", 2, 12, 5);
     write_run(root / "new", "1.2.2", "LSD-coulomb-linear", 1, 13, 5);
     write_run(root / "new", "1.2.2", "LSD-coulomb-linear", 2, 15, 5);
-    // 3.2.3 is the same but for the wall time: within, and its runs identical.
+    // 3.2.3 is the same but for the wall time and the build that made it: within, and its runs identical.
     for (int s = 1; s <= 3; ++s) {
         write_run(root / "old", "3.2.3", "HSD-coulomb-JKR", s, 30 + s, 7);
-        write_run(root / "new", "3.2.3", "HSD-coulomb-JKR", s, 30 + s, 9);
+        write_run(root / "new", "3.2.3", "HSD-coulomb-JKR", s, 30 + s, 9, "GNU 12.2.0, Release (-O3), -march=native, pair loop avx2");
     }
     // 2.2.1 as monolayers: 4.3962 / 4.3964 against 4.3980 / 4.3982: d = 0.0018 deg is more than 2 s_d, but below
     // the printed precision (kNegligibleChangeDeg = 0.05): not a move
@@ -64,7 +64,7 @@ BOOST_AUTO_TEST_CASE(compare_two_hand_made_folders) {
     const AngleChange& same = c.rows[2];
     BOOST_TEST(same.within_spread);
     BOOST_TEST(same.change_deg == 0.0);
-    BOOST_TEST(same.runs_identical == 3u);  // the wall time is not physics
+    BOOST_TEST(same.runs_identical == 3u);  // neither the wall time nor the build is physics
     BOOST_TEST(c.runs_paired == 7u);
     BOOST_TEST(c.runs_identical == 3u);
     BOOST_TEST_REQUIRE(c.only_before.size() == 1u);
