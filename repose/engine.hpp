@@ -12,6 +12,7 @@
 
 #include "energy_ledger.hpp"
 #include "history_store.hpp"
+#include "neighbour_list.hpp"
 #include "particles.hpp"
 
 #include "contact_laws/cohesion/parallel_bond.hpp"
@@ -30,11 +31,6 @@
 #endif
 
 namespace soildem {
-
-/// Why a simulation stopped early.
-struct Unstable : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 template <class Model>
 class Engine {
@@ -372,64 +368,9 @@ private:
     void rebuild() {
         ++rebuilds_;
         need_rebuild_ = false;
-        const std::size_t n = p_.size();
         x_at_build_ = p_.x;
-        const double cell = 2 * r_max_ + range_ + skin_;
-        Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!p_.alive[i]) continue;
-            if (!p_.x[i].allFinite())
-                throw Unstable("particle " + std::to_string(i) + " has a non-finite position at t = " +
-                               std::to_string(time_) + " s (NaN): the time step is too large or a force diverged");
-            lo = lo.cwiseMin(p_.x[i]);
-            hi = hi.cwiseMax(p_.x[i]);
-        }
         std::vector<int> new_i, new_j;
-        if (lo.x() <= hi.x()) {
-            const Eigen::Vector3i dims = ((hi - lo) / cell).array().floor().cast<int>() + 1;
-            const long ncell = static_cast<long>(dims.x()) * dims.y() * dims.z();
-            if (ncell > 50'000'000) throw Unstable("particles spread over a domain too large for the cell list");
-            auto cell_of = [&](const Vec3& x) {
-                const Eigen::Vector3i c = ((x - lo) / cell).array().floor().cast<int>().cwiseMin(dims.array() - 1).matrix();
-                return std::array<int, 3>{c.x(), c.y(), c.z()};
-            };
-            std::vector<int> start(ncell + 1, 0), order(n);
-            std::vector<long> id(n, -1);
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!p_.alive[i]) continue;
-                const auto c = cell_of(p_.x[i]);
-                id[i] = (static_cast<long>(c[2]) * dims.y() + c[1]) * dims.x() + c[0];
-                ++start[id[i] + 1];
-            }
-            for (long c = 0; c < ncell; ++c) start[c + 1] += start[c];
-            std::vector<int> fill(start.begin(), start.end() - 1);
-            for (std::size_t i = 0; i < n; ++i)
-                if (id[i] >= 0) order[fill[id[i]]++] = static_cast<int>(i);
-            std::vector<int> found;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!p_.alive[i]) continue;
-                const auto c = cell_of(p_.x[i]);
-                found.clear();
-                for (int dz = -1; dz <= 1; ++dz)
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx) {
-                            const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-                            if (cx < 0 || cy < 0 || cz < 0 || cx >= dims.x() || cy >= dims.y() || cz >= dims.z()) continue;
-                            const long k = (static_cast<long>(cz) * dims.y() + cy) * dims.x() + cx;
-                            for (int s = start[k]; s < start[k + 1]; ++s) {
-                                const int j = order[s];
-                                if (j <= static_cast<int>(i)) continue;
-                                const double reach = p_.radius[i] + p_.radius[j] + range_ + skin_;
-                                if ((p_.x[j] - p_.x[i]).squaredNorm() < reach * reach) found.push_back(j);
-                            }
-                        }
-                std::sort(found.begin(), found.end());
-                for (int j : found) {
-                    new_i.push_back(static_cast<int>(i));
-                    new_j.push_back(j);
-                }
-            }
-        }
+        find_pairs(p_, 2 * r_max_ + range_ + skin_, range_, skin_, time_, new_i, new_j);
         // carry histories: both lists are sorted by (i, j); the histories move in place (history_store.hpp)
         std::vector<int> from(new_i.size(), -1);
         std::vector<char> new_reach(new_i.size(), 0);

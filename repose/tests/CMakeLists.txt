@@ -35,3 +35,6 @@ foreach(engine lammps liggghts)
            --soildem $<TARGET_FILE:soildem> --out ${CMAKE_CURRENT_BINARY_DIR}/${engine}_export)
   set_tests_properties(${engine}_export PROPERTIES LABELS repose TIMEOUT 60 SKIP_RETURN_CODE 77)
 endforeach()
+
+# The neighbour search against the all-pairs search (instant)
+soildem_boost_test(TARGET test_neighbour_list NAME neighbour_list SOURCE test_neighbour_list.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)
