@@ -466,8 +466,8 @@ void write_report(const std::string& dir, const std::vector<CombinationAngles>& 
             std::string reason;
             if (!c.all_heaps()) reason = "a column, not a heap, in " + std::to_string(c.collapsed_not) + " of " + std::to_string(c.height.n) + " seeds";
             else if (a_p < 0.85) reason = "the paper's own angle fails its criterion too";
-            else if (cell.angle_mean_deg > reach_deg(ReposeConfig{}))
-                reason = "measured above " + fixed(reach_deg(ReposeConfig{})) + "°, the most a standing column gives with D = " +
+            else if (const double reach = reach_deg(ReposeConfig{}); cell.angle_mean_deg > reach)
+                reason = "measured above " + fixed(reach) + "°, the most a standing column gives with D = " +
                          fixed(ReposeConfig{}.geometry.base_diameter * 1e3, 0) + " mm";
             else reason = "our angle is " + fixed(std::abs(c.height.mean - phi_p)) + "° " + (c.height.mean < phi_p ? "below" : "above") +
                           " the paper's (the paper's unreported settings differ from ours)";
