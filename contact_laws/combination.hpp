@@ -46,11 +46,17 @@ struct Combination {
         typename Rolling::Params rolling;
         AddedCohesion::Params added;
     };
-    struct History {  // an empty law history (HSD, Coulomb, constant, ...) takes no space
+    /// What every contact keeps: the four laws' histories (an empty one, HSD's, Coulomb's, ..., takes no space).
+    struct LawHistories {
         [[no_unique_address]] typename Normal::History normal;
         [[no_unique_address]] typename Tangential::History tangential;
         [[no_unique_address]] typename Cohesion::History cohesion;
         [[no_unique_address]] typename Rolling::History rolling;
+    };
+    /// The whole history, the added cohesion's beside the laws' (a wall contact, a two-body run). The engine keeps
+    /// the added part of its pairs in a store of its own that exists only when a run adds cohesion: 24 bytes of
+    /// every pair's 152 (HSD-mindlin + rolling C) were otherwise spent on nothing.
+    struct History : LawHistories {
         AddedCohesion::History added;
     };
 
@@ -70,6 +76,12 @@ struct Combination {
     /// The contact's force; with Ledger, also its energy terms in `*e` (the arithmetic of the force is the same).
     template <bool Ledger = false>
     static ContactForce force(const Params& p, History& h, const Kinematics& k, ContactEnergy* e = nullptr) {
+        return force<Ledger>(p, h, h.added, k, e);
+    }
+    /// The same, the added cohesion's history kept apart (`added` is read and written only if p.added.on).
+    template <bool Ledger = false>
+    static ContactForce force(const Params& p, LawHistories& h, AddedCohesion::History& added, const Kinematics& k,
+                              ContactEnergy* e = nullptr) {
         [[maybe_unused]] std::conditional_t<Ledger, typename Cohesion::History, NoCopy> cohesion_before{};  // off: nothing
         if constexpr (Ledger) cohesion_before = h.cohesion;
         // The added cohesion first (it reads only s and its own history). Off, it costs this one branch, and its
@@ -77,8 +89,8 @@ struct Combination {
         AddedCohesion::Sum fb;
         bool fb_contact = false;
         if (p.added.on) [[unlikely]] {
-            fb = AddedCohesion::force_at(p.added, h.added, k.s);
-            fb_contact = h.added.jkr.neck;
+            fb = AddedCohesion::force_at(p.added, added, k.s);
+            fb_contact = added.jkr.neck;
         }
         NormalForce fn;
         CohesionForce fa;
@@ -116,14 +128,14 @@ struct Combination {
 
     /// The stored energy a history holds by itself, whatever the overlap (a JKR neck's; 0 for the others, whose
     /// stored energy needs an overlap): what vanishes when the engine resets a history the law did not end.
-    static double held_energy(const Params& p, const History& h) {
+    static double held_energy(const Params& p, const LawHistories& h) {
         if constexpr (requires { Cohesion::held(p.cohesion, h.cohesion); }) return Cohesion::held(p.cohesion, h.cohesion);
         else return 0;
     }
 
     /// The normal and cohesion slots' energy terms (the ledger only); a law without an energy function leaves
     /// its terms at 0 and, in the normal slot, normal_exact false.
-    static void normal_energy(const Params& p, const History& h, const typename Cohesion::History& cohesion_before,
+    static void normal_energy(const Params& p, const LawHistories& h, const typename Cohesion::History& cohesion_before,
                               const Kinematics& k, const NormalForce& fn, ContactEnergy& e) {
         NormalEnergy n;
         if constexpr (Cohesion::info.replaces_normal) {
@@ -145,19 +157,19 @@ struct Combination {
     }
 
     // ---- a parallel bond (has_bond only) -------------------------------------------------------------
-    static bool bonded(const History& h) {
+    static bool bonded(const LawHistories& h) {
         if constexpr (has_bond) return h.cohesion.bonded;
         else return false;
     }
-    static void form_bond(History& h, const Kinematics& k) {
+    static void form_bond(LawHistories& h, const Kinematics& k) {
         if constexpr (has_bond) Cohesion::form(h.cohesion, k);
     }
     /// A bond's stored energy (the ledger; 0 without a bond).
-    static double bond_stored(const Params& p, const History& h) {
+    static double bond_stored(const Params& p, const LawHistories& h) {
         if constexpr (has_bond) return Cohesion::stored(p.cohesion, h.cohesion);
         else return 0;
     }
-    static BondForce bond(const Params& p, History& h, const ParallelBond::Motion& m) {
+    static BondForce bond(const Params& p, LawHistories& h, const ParallelBond::Motion& m) {
         if constexpr (has_bond) return Cohesion::force(p.cohesion, h.cohesion, m.k, m.twist_rate, m.spin_n);
         else return {};
     }

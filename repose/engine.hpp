@@ -15,6 +15,7 @@
 #include "neighbour_list.hpp"
 #include "particles.hpp"
 
+#include "contact_laws/cohesion/added_cohesion.hpp"
 #include "contact_laws/cohesion/parallel_bond.hpp"
 #include "contact_laws/energy.hpp"
 #include "contact_laws/material.hpp"
@@ -37,6 +38,7 @@ class Engine {
 public:
     using Params = typename Model::Params;
     using History = typename Model::History;
+    using LawHistories = typename Model::LawHistories;
 
     /// `pp[a * species + b]`: particle-particle parameters of species a and b; `cyl[a]`, `base[a]`: walls.
     Engine(Particles particles, std::vector<Params> pp, std::vector<Params> cyl, std::vector<Params> base,
@@ -45,6 +47,7 @@ public:
           species_(species), dt_(dt), skin_(skin), max_overlap_fraction_(max_overlap_fraction), gravity_(gravity) {
         range_ = 0;
         for (const Params& q : pp_) range_ = std::max(range_, Model::range(q));
+        for (const Params& q : pp_) added_on_ = added_on_ || q.added.on;
         wall_range_ = 0;
         for (const Params& q : cyl_params_) wall_range_ = std::max(wall_range_, Model::range(q));
         for (const Params& q : base_params_) wall_range_ = std::max(wall_range_, Model::range(q));
@@ -209,13 +212,13 @@ public:
             if (a < 0 || b < 0) continue;
             pair_i_[kept] = a;
             pair_j_[kept] = b;
-            hist_[kept] = hist_[k];
+            for_pair_stores([&](auto& store) { store[kept] = store[k]; });
             reach_[kept] = reach_[k];
             ++kept;
         }
         pair_i_.resize(kept);
         pair_j_.resize(kept);
-        hist_.truncate(kept);
+        for_pair_stores([&](auto& store) { store.truncate(kept); });
         reach_.resize(kept);
         p_ = std::move(q);
         cyl_walls_.renumber(new_index, p_.size());
@@ -384,9 +387,17 @@ private:
         }
         pair_i_ = std::move(new_i);
         pair_j_ = std::move(new_j);
-        hist_.carry_over(from);
+        for_pair_stores([&](auto& store) { store.carry_over(from); });
         reach_ = std::move(new_reach);
     }
+
+    /// Every move of the pair histories (carry over, compact, reset) is made on both stores through this.
+    template <class F>
+    void for_pair_stores(F&& move) {
+        move(hist_);
+        if (added_on_) move(added_hist_);
+    }
+    AddedCohesion::History& added_history(std::size_t k) { return added_on_ ? added_hist_[k] : no_added_; }
 
     // ---- forces ---------------------------------------------------------------------------------------
     struct Slot {
@@ -416,7 +427,7 @@ private:
                 records_[k].jump = reach_[k] ? -Model::held_energy(prm, hist_[k]) : 0.0;
             }
             if (reach_[k]) {
-                hist_[k] = History{};
+                for_pair_stores([&](auto& store) { store[k] = {}; });
                 reach_[k] = 0;
             }
             out.active = 0;
@@ -439,11 +450,11 @@ private:
         const ContactForce c = [&] {  // off: the force alone, as it always was
             if constexpr (Ledger) {
                 ContactEnergy energy;
-                const ContactForce f = Model::template force<true>(prm, hist_[k], kin, &energy);
+                const ContactForce f = Model::template force<true>(prm, hist_[k], added_history(k), kin, &energy);
                 fill_record(records_[k], i, j, ri, rj, kin.n, Vec3::Zero(), f, energy);
                 return f;
             } else {
-                return Model::force(prm, hist_[k], kin);
+                return Model::force(prm, hist_[k], added_history(k), kin);
             }
         }();
         if constexpr (Model::has_bond) {
@@ -655,7 +666,12 @@ private:
     bool need_rebuild_ = false;
 
     std::vector<int> pair_i_, pair_j_;
-    PairHistories<History> hist_;
+    PairHistories<LawHistories> hist_;
+    // the added cohesion's pair histories, only in a run that adds cohesion to some pair (added_on_); without,
+    // every pair reads the untouched no_added_ (a law reads or writes it only where its pair adds cohesion)
+    bool added_on_ = false;
+    PairHistories<AddedCohesion::History> added_hist_;
+    AddedCohesion::History no_added_{};
     std::vector<char> reach_;   // per pair: within reach at the last step
     std::vector<Slot> slot_;    // several threads only: each pair's force, gathered in pair order
     std::size_t contacts_ = 0;

@@ -234,12 +234,13 @@ PackingMeasurement measure_packing(const std::vector<Vec3>& position, const std:
     auto interior = [&](const Vec3& x) { return std::hypot(x.x(), x.y()) < r_in && x.z() > z_lo && x.z() < z_hi; };
 
     // solid fraction: grid points of the interior covered by a sphere (spacing d/16, coarser for very large
-    // packings so the grid stays below 2e7 points)
+    // packings so the grid stays below 2e7 points), one bit a point: as bytes, this one measurement was the
+    // run's largest allocation below 10^5 spheres (20 MB of a 10^4-sphere run's 38 MB heap peak, massif)
     const double volume = M_PI * r_in * r_in * (z_hi - z_lo);
     const double h = std::max(d / 16, std::cbrt(volume / 2e7));
     const int nxy = static_cast<int>(std::ceil(2 * r_in / h)), nz = static_cast<int>(std::ceil((z_hi - z_lo) / h));
     auto coord = [&](int k, double lo) { return lo + (k + 0.5) * h; };
-    std::vector<char> covered(static_cast<std::size_t>(nxy) * nxy * nz, 0);
+    std::vector<bool> covered(static_cast<std::size_t>(nxy) * nxy * nz, false);
     double r_max = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& c = position[i];
@@ -252,7 +253,7 @@ PackingMeasurement measure_packing(const std::vector<Vec3>& position, const std:
             for (int jy = y0; jy <= y1; ++jy)
                 for (int jx = x0; jx <= x1; ++jx) {
                     const Vec3 q(coord(jx, -r_in), coord(jy, -r_in), coord(k, z_lo));
-                    if ((q - c).squaredNorm() <= R * R) covered[(static_cast<std::size_t>(k) * nxy + jy) * nxy + jx] = 1;
+                    if ((q - c).squaredNorm() <= R * R) covered[(static_cast<std::size_t>(k) * nxy + jy) * nxy + jx] = true;
                 }
     }
     std::size_t inside = 0, hit = 0;

@@ -151,8 +151,8 @@ struct MindlinDeresiewicz {
     /// Re-expresses the state at the slip limit of a grown load (ratio = mu N_old / mu N < 1) with the same
     /// force; where the step slides on (`slip_zone`), the slipping annulus keeps its traction at mu p and so
     /// gains mu dN (1 - theta), theta = sqrt(1 - u) (Thornton 1991): s g(u') = ratio s g(u) + (1 - ratio)(1 - theta).
-    static void keep_force(History& h, double old_limit, double limit, double ratio, bool slip_zone) {
-        const Elastic e = elastic(h, old_limit);
+    /// `e` is elastic(h, old_limit), which the caller may already hold.
+    static void keep_force(History& h, const Elastic& e, double old_limit, double limit, double ratio, bool slip_zone) {
         const double d = e.travel.norm();
         if (h.branch) h.turn_fraction *= ratio;
         if (d == 0) {
@@ -230,19 +230,20 @@ struct MindlinDeresiewicz {
             const double size = step.norm();
             const bool stick = kt0 * size <= cap - old_cap;
             const Vec3 travel = h.branch ? Vec3(h.delta - h.turn) : h.delta;
-            if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, !stick && travel.dot(step) > 0);
+            if (old_limit > 0) keep_force(h, elastic(h, old_limit), old_limit, limit, old_cap / cap, !stick && travel.dot(step) > 0);
             if (stick && size > 0) start_stick_branch(h, limit, step, size);
             advance(h, step, limit);
         } else if (cap < old_cap) {  // falling load: only the slipping annulus follows it
             const double size = step.norm();
-            const bool stick =
-                size > 0 && kt0 * size <= old_cap - cap && elastic(h, old_limit).fraction.dot(step) > 0;
+            const bool small = size > 0 && kt0 * size <= old_cap - cap;
+            const Elastic before = small ? elastic(h, old_limit) : Elastic{};  // computed once, used twice
+            const bool stick = small && before.fraction.dot(step) > 0;
             if (stick) {  // the step unloads the force at most as fast as the load falls: nothing slips
-                if (old_limit > 0) keep_force(h, old_limit, limit, old_cap / cap, false);
+                if (old_limit > 0) keep_force(h, before, old_limit, limit, old_cap / cap, false);
                 clip_turn(h, limit);
                 start_stick_branch(h, limit, step, size);
             } else if (h.branch && old_limit > 0) {
-                keep_force(h, old_limit, limit, old_cap / cap, true);
+                keep_force(h, small ? before : elastic(h, old_limit), old_limit, limit, old_cap / cap, true);
                 widen_to_limit(h, limit);
                 clip_turn(h, limit);
             }

@@ -1,9 +1,12 @@
 // The engine's history stores (repose/history_store.hpp) against the plain out-of-place merge the engine used
 // before: every entry of a rebuilt list holds its pair's old history, new pairs a fresh one, across block
-// boundaries and with the list growing and shrinking; the wall pool's entries come fresh and follow compaction.
+// boundaries and with the list growing and shrinking; the wall pool's entries come fresh and follow compaction;
+// a pair's stored history holds its four laws' state and nothing else (the added cohesion's is kept apart).
 #define BOOST_TEST_MODULE history_store
 #include <boost/test/unit_test.hpp>
 
+#include "contact_laws/combination.hpp"
+#include "contact_laws/laws.hpp"
 #include "repose/history_store.hpp"
 
 #include <algorithm>
@@ -90,4 +93,16 @@ BOOST_AUTO_TEST_CASE(wall_entries_come_fresh_and_follow_compaction) {
     BOOST_TEST(walls.find(2) != nullptr);
     BOOST_TEST(walls.find(0) == nullptr);
     BOOST_TEST(walls.in_use() == 2u);
+}
+
+// Issue 12's memory goal (1 kB a particle, histories counted): what the engine stores per pair of
+// HSD-mindlin-linear + rolling C is Mindlin's state (three vectors, three numbers and two flags: 3 x 24 + 3 x 8
+// + 8 with padding = 104 bytes) and rolling C's moment (24 bytes); HSD's and the linear cohesion's are empty.
+// The added cohesion's 24 bytes (a bridge flag, a JKR neck) are not among them: the engine holds them in a store
+// of their own, which exists only in a run that adds cohesion.
+BOOST_AUTO_TEST_CASE(a_pair_stores_only_its_laws_histories) {
+    using Model = Combination<HertzSpringDashpot, MindlinDeresiewicz, LinearCohesion, ElasticPlasticRolling>;
+    BOOST_TEST(sizeof(Model::LawHistories) == 104u + 24u);
+    BOOST_TEST(sizeof(Model::History) == sizeof(Model::LawHistories) + sizeof(AddedCohesion::History));
+    BOOST_TEST(sizeof(AddedCohesion::History) == 24u);
 }
