@@ -8,6 +8,7 @@
 
 #include "soils/src/diagnose.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -61,6 +62,8 @@ void add_diagnose_command(CLI::App& app) {
     cmd->add_option("--jobs", o->d.jobs, "runs at a time")->capture_default_str();
     cmd->add_option("--rounds", o->d.max_rounds, "at most this many effects, one per round")->capture_default_str();
     cmd->add_option("--bic-threshold", o->d.bic_threshold, "name an effect only when delta BIC <= this")->capture_default_str();
+    cmd->add_option("--confirm-threshold", o->d.confirm_threshold,
+                    "keep a name only when new runs at its fitted strength give delta BIC <= this (default: --bic-threshold)");
     cmd->add_flag("--no-pairs", o->no_pairs, "no search over pairs of candidates (each pair screened from the single fits, the best one simulated)");
     cmd->add_flag("--no-joint", o->no_joint, "no joint refit of the named strengths once a second effect is named");
     cmd->add_flag("--json", o->json, "print the figures as JSON");
@@ -71,6 +74,8 @@ void add_diagnose_command(CLI::App& app) {
         o->d.joint = !o->no_joint;
         require(o->d.jobs >= 1 && o->d.jobs <= 64, "jobs", o->d.jobs, "[1, 64]");
         require(o->d.bic_threshold < 0, "bic-threshold", o->d.bic_threshold, "(-inf, 0)");
+        if (!std::isnan(o->d.confirm_threshold))
+            require(o->d.confirm_threshold < 0, "confirm-threshold", o->d.confirm_threshold, "(-inf, 0)");
         const ReposeConfig base = baseline_config(o->config, o->baseline);
         const auto rows = read_conditions(o->measured, true);
         const auto cands = parse_candidates(o->candidates);

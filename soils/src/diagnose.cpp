@@ -359,6 +359,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
     Diagnosis d;
     d.baseline = to_string(baseline.model);
     d.bic_threshold = o.bic_threshold;
+    d.confirm_threshold = std::isnan(o.confirm_threshold) ? o.bic_threshold : o.confirm_threshold;
     d.reach_deg = reach_deg(baseline);
     d.rows = scored_conditions(baseline, given, &d.excluded);
     const std::vector<Condition>& rows = d.rows;
@@ -525,7 +526,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
             NamingDecision as_named;
             as_named.named = R.named_effect;
             const NamingDecision c =
-                R.pair.named ? as_named : confirm_in_runs(as_named, R.delta_bic, R.confirmed_delta_bic, o.bic_threshold);
+                R.pair.named ? as_named : confirm_in_runs(as_named, R.delta_bic, R.confirmed_delta_bic, d.confirm_threshold);
             if (c.unconfirmed.empty()) {
                 R.verdict += "; confirmed in new runs (delta BIC " + fmt("%.1f", R.confirmed_delta_bic) + ")";
             } else {  // the model going on is the one that came in

@@ -147,6 +147,7 @@ struct DiagnoseOptions {
     int jobs = 2;
     int max_rounds = 2;
     double bic_threshold = -6;  ///< name an effect only when delta_bic <= this
+    double confirm_threshold = NAN;  ///< step 7: what the new runs at the named strength must pass (NaN: bic_threshold)
     bool joint = true;          ///< refit all named strengths together once a round names a second effect
     bool pairs = true;          ///< search over pairs of candidates (PairSearch)
     bool progress = true;
@@ -158,6 +159,7 @@ struct Diagnosis {
     std::vector<ExcludedCondition> excluded;  ///< out of the test's reach, with the reason
     double reach_deg = 0;                   ///< the test's largest angle (diagnose_screen.hpp)
     double bic_threshold = -6;              ///< DiagnoseOptions::bic_threshold it was made with
+    double confirm_threshold = -6;          ///< the threshold step 7 applied (DiagnoseOptions::confirm_threshold, NaN resolved)
     std::vector<std::string> baseline_warnings;  ///< the baseline's runs are not valid heaps (diagnose_screen.hpp)
     std::vector<DiagnosisRound> rounds;     ///< the last has named_effect "none" unless max_rounds stopped it
     double wall_time_s = 0;

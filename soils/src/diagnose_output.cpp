@@ -199,7 +199,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
           "Rivals within 2 BIC units whose predictions differ by less than the data's noise (E = n ln(1 + D/n) < 2, "
           "D = Σ((p_a − p_b)/σ)², σ from the seeds' sd and the measured range read as ±2σ) make the verdict ambiguous; between "
           "rivals that predict differently the lower LOSO error decides, among those that pass " << fmt("%g", d.bic_threshold) << " themselves; "
-          "and the name stands only if new runs at the fitted strength pass " << fmt("%g", d.bic_threshold) << " too (the interpolant's "
+          "and the name stands only if new runs at the fitted strength pass " << fmt("%g", d.confirm_threshold) << " too (the interpolant's "
           "minimum over noisy runs is biased low). Pairs of candidates are screened from the single fits "
           "(each one's change from the model going in, summed; both strengths fitted jointly, no new runs); the best pair, when its BIC "
           "beats the round's best model by " << fmt("%g", -d.bic_threshold) << ", is refitted jointly in simulated runs and named in the "

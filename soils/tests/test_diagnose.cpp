@@ -83,8 +83,9 @@ RunCache& cache() {  // one cache for the whole suite: the diagnoses share their
     return c;
 }
 
-DiagnoseOptions options(int rounds) {
+DiagnoseOptions options(int rounds, double confirm_threshold = NAN) {
     DiagnoseOptions o;
+    o.confirm_threshold = confirm_threshold;
     o.seeds = 3;
     o.jobs = 2;
     o.max_rounds = rounds;
@@ -92,10 +93,10 @@ DiagnoseOptions options(int rounds) {
     return o;
 }
 
-Diagnosis run(const std::vector<AddedEffect>& hidden, int rounds, unsigned long noise_seed) {
+Diagnosis run(const std::vector<AddedEffect>& hidden, int rounds, unsigned long noise_seed, double confirm_threshold = NAN) {
     const ReposeConfig base = reduced_baseline();
     const auto data = synthesize(base, conditions(), hidden, 0.3, noise_seed, 3, 2, cache());
-    const Diagnosis d = diagnose(base, data, parse_candidates("all"), options(rounds), cache());
+    const Diagnosis d = diagnose(base, data, parse_candidates("all"), options(rounds, confirm_threshold), cache());
     for (const auto& R : d.rounds) {
         BOOST_TEST_MESSAGE("  data:" << [&] {
             std::ostringstream o;
@@ -152,6 +153,26 @@ void check_recovery(const std::string& effect, double strength, double relative_
 BOOST_AUTO_TEST_CASE(hidden_rolling_resistance) { check_recovery("rolling_resistance", 0.15, 0.35, 11); }
 BOOST_AUTO_TEST_CASE(hidden_capillary_cohesion) { check_recovery("capillary_cohesion", 1.5, 0.35, 12); }
 BOOST_AUTO_TEST_CASE(hidden_clay_cohesion) { check_recovery("clay_cohesion", 0.7, 0.35, 13); }
+// Step 7 of the naming rule on simulated runs: the clay case again (its runs are in the suite's cache) with a
+// confirmation threshold no run can pass. The name is withdrawn: named "none" with clay as not_confirmed, no
+// strength, and the diagnosis stops there although two rounds were allowed (a round that names nothing ends it).
+// What decided is the named round's own runs: the same angles after, the same delta BIC in runs.
+BOOST_AUTO_TEST_CASE(a_name_its_runs_do_not_confirm_is_withdrawn) {
+    const Diagnosis named = run({{&find_candidate("clay_cohesion"), 0.7}}, 1, 13);
+    BOOST_TEST_REQUIRE(named.rounds.front().named_effect == "clay_cohesion");
+    const Diagnosis d = run({{&find_candidate("clay_cohesion"), 0.7}}, 2, 13, -1e9);
+    BOOST_TEST_REQUIRE(d.rounds.size() == 1u);
+    const DiagnosisRound& R = d.rounds.front();
+    BOOST_TEST(R.named_effect == "none");
+    BOOST_TEST(R.not_confirmed == "clay_cohesion");
+    BOOST_TEST(std::isnan(R.strength));
+    BOOST_TEST(R.confirmed_delta_bic == named.rounds.front().confirmed_delta_bic);
+    BOOST_TEST(R.after_deg == named.rounds.front().after_deg, boost::test_tools::per_element());
+    BOOST_TEST(d.confirm_threshold == -1e9);
+    const auto j = to_json(d);
+    BOOST_TEST(j["named_effect"] == "none");
+    BOOST_TEST(j["rounds"][0]["not_confirmed"] == "clay_cohesion");
+}
 BOOST_AUTO_TEST_CASE(hidden_wall_friction) { check_recovery("wall_friction", 1.2, 0.35, 14, Check::name_only); }
 // KNOWN FAILURE (issue 13), kept asserting the right answer: since the 6a0f8db batch (a new draw of these chaotic
 // runs) wall friction is named (delta BIC -29.7, gap 3.26 -> 1.45 deg) at 0.71 for the hidden 1.2. The grid shows
