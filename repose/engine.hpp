@@ -585,7 +585,7 @@ private:
                 pair_contact<Ledger>(static_cast<std::size_t>(k), s);
                 gather(k, s);
             }
-        } else {  // the slots (88 bytes a pair) exist only for a run on several threads
+        } else {  // the slots (96 bytes a pair) exist only for a run on several threads
             slot_.resize(pair_i_.size());
 #pragma omp parallel for schedule(static)
             for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact<Ledger>(static_cast<std::size_t>(k), slot_[k]);

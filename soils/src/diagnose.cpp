@@ -247,7 +247,8 @@ void confirm_pair(const ReposeConfig& baseline, const std::vector<Condition>& ro
     P.rmse_deg = J.rmse_deg;
     P.bic = bic_of(J.prediction_deg);
     const bool both = !at_grid_zero(P.strength_a, A.grid) && !at_grid_zero(P.strength_b, B.grid);
-    P.named = both && P.bic - P.reference_bic <= o.bic_threshold;  // a member refitted to zero: the single suffices
+    // named on these runs, so they must pass the bar any new runs must (step 7); a member refitted to zero: the single suffices
+    P.named = both && P.bic - P.reference_bic <= confirm_bar(o);
 }
 
 /// "; <what> lies wholly / reaches outside the plausible ..." for a strength not inside its candidate's range, else "".
@@ -359,7 +360,7 @@ Diagnosis diagnose(const ReposeConfig& baseline, const std::vector<Condition>& g
     Diagnosis d;
     d.baseline = to_string(baseline.model);
     d.bic_threshold = o.bic_threshold;
-    d.confirm_threshold = std::isnan(o.confirm_threshold) ? o.bic_threshold : o.confirm_threshold;
+    d.confirm_threshold = confirm_bar(o);
     d.reach_deg = reach_deg(baseline);
     d.rows = scored_conditions(baseline, given, &d.excluded);
     const std::vector<Condition>& rows = d.rows;

@@ -152,6 +152,8 @@ struct DiagnoseOptions {
     bool pairs = true;          ///< search over pairs of candidates (PairSearch)
     bool progress = true;
 };
+/// The bar new runs must pass (step 7, and a pair's joint refit in runs): confirm_threshold, else bic_threshold.
+inline double confirm_bar(const DiagnoseOptions& o) { return std::isnan(o.confirm_threshold) ? o.bic_threshold : o.confirm_threshold; }
 
 struct Diagnosis {
     std::string baseline;                   ///< combination name

@@ -160,6 +160,8 @@ nlohmann::json to_json(const Diagnosis& d) {
             {"runs_reused", d.runs_reused},
             {"excluded_conditions", excluded},
             {"reach_deg", d.reach_deg},
+            {"bic_threshold", d.bic_threshold},
+            {"confirm_threshold", d.confirm_threshold},
             {"censoring", kCensoring},
             {"baseline_warnings", d.baseline_warnings},
             {"next_measurement", next_json(d.rounds.back().next)}};
@@ -203,7 +205,7 @@ void write_diagnosis(const std::string& dir, const Diagnosis& d, const std::stri
           "minimum over noisy runs is biased low). Pairs of candidates are screened from the single fits "
           "(each one's change from the model going in, summed; both strengths fitted jointly, no new runs); the best pair, when its BIC "
           "beats the round's best model by " << fmt("%g", -d.bic_threshold) << ", is refitted jointly in simulated runs and named in the "
-          "single's place if it still does.\n\n"
+          "single's place if those runs pass " << fmt("%g", d.confirm_threshold) << " against the named single's runs (else the model going in).\n\n"
        << candidates_table() << "\n";
     md << "## What was scored\n\n" << rows.size() << " of " << rows.size() + d.excluded.size()
        << " measured conditions (the test shows at most " << fmt("%.1f", d.reach_deg) << "°). Censoring: " << kCensoring << ".\n\n";
