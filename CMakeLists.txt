@@ -10,8 +10,10 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt as one instruction (no errno branch around it): soildem never reads errno, and a negative argument is a
-# NaN either way, which the engine's checks catch. IEEE results are unchanged; no -ffast-math, no contraction.
-add_compile_options(-fno-math-errno)
+# NaN either way, which the engine's checks catch. IEEE results are unchanged; no -ffast-math.
+# No contraction of a * b + c into one FMA (GCC's default for C++ is -ffp-contract=fast): a generic x86-64 build has
+# no FMA to contract into, but a -march=native build and the AVX-512 pair kernels would, and round differently.
+add_compile_options(-fno-math-errno -ffp-contract=off)
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC PR 105329)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)

@@ -38,6 +38,16 @@ struct Combination {
     using Cohesion = CohesionLaw;
     using Rolling = RollingLaw;
     static constexpr bool has_bond = Cohesion::info.parallel;
+    /// Every law's force is written in lanes.hpp's vocabulary (`vector_ready`) and keeps no history, so the
+    /// vector pair loop (repose/simd/) can evaluate several contacts of this model at once.
+    template <class L>
+    static constexpr bool ready = requires { requires L::vector_ready; };
+    static constexpr bool vector_ready = ready<Normal> && ready<Tangential> && ready<Cohesion> && ready<Rolling> &&
+                                         !has_bond && !Cohesion::info.replaces_normal &&
+                                         std::is_empty_v<typename Normal::History> &&
+                                         std::is_empty_v<typename Tangential::History> &&
+                                         std::is_empty_v<typename Cohesion::History> &&
+                                         std::is_empty_v<typename Rolling::History>;
 
     struct Params {
         typename Normal::Params normal;
@@ -79,22 +89,30 @@ struct Combination {
         return force<Ledger>(p, h, h.added, k, e);
     }
     /// The same, the added cohesion's history kept apart (`added` is read and written only if p.added.on).
-    template <bool Ledger = false>
-    static ContactForce force(const Params& p, LawHistories& h, AddedCohesion::History& added, const Kinematics& k,
-                              ContactEnergy* e = nullptr) {
+    /// T = double is one contact; T = a pack (vector_ready models only, without added cohesion or the ledger) is
+    /// one contact per lane, each lane's arithmetic the scalar one (lanes.hpp).
+    template <bool Ledger = false, class T = double>
+    static ContactForceT<T> force(const Params& p, LawHistories& h, AddedCohesion::History& added, const KinematicsT<T>& k,
+                                  ContactEnergy* e = nullptr) {
+        constexpr bool scalar = std::is_same_v<T, double>;
+        static_assert(scalar || (vector_ready && !Ledger), "a pack runs only vector-ready models, without the ledger");
         [[maybe_unused]] std::conditional_t<Ledger, typename Cohesion::History, NoCopy> cohesion_before{};  // off: nothing
         if constexpr (Ledger) cohesion_before = h.cohesion;
         // The added cohesion first (it reads only s and its own history). Off, it costs this one branch, and its
-        // zeros change no sum: F_n + F_a is never -0.0, so adding +0.0 leaves every bit as it was.
+        // zeros change no sum: F_n + F_a is never -0.0, so adding +0.0 leaves every bit as it was. (The vector
+        // loop never runs a pair that adds cohesion; it adds the same +0.0.)
         AddedCohesion::Sum fb;
         bool fb_contact = false;
-        if (p.added.on) [[unlikely]] {
-            fb = AddedCohesion::force_at(p.added, added, k.s);
-            fb_contact = added.jkr.neck;
+        if constexpr (scalar) {
+            if (p.added.on) [[unlikely]] {
+                fb = AddedCohesion::force_at(p.added, added, k.s);
+                fb_contact = added.jkr.neck;
+            }
         }
-        NormalForce fn;
-        CohesionForce fa;
-        ContactForce out;
+        const T added_force = fb.force, added_pull_off = fb.pull_off;
+        NormalForceT<T> fn;
+        CohesionForceT<T> fa;
+        ContactForceT<T> out;
         if constexpr (Cohesion::info.replaces_normal) {
             const NormalAdhesiveForce f =
                 Cohesion::template force<Normal>(p.cohesion, h.cohesion, k, p.normal, h.normal);
@@ -104,19 +122,20 @@ struct Combination {
         } else {
             fn = Normal::force(p.normal, h.normal, k);
             if constexpr (!has_bond) fa = Cohesion::force(p.cohesion, h.cohesion, k);
-            out.normal = fn.force + fa.force + fb.force;
+            out.normal = fn.force + fa.force + added_force;
         }
         if constexpr (Ledger) normal_energy(p, h, cohesion_before, k, fn, *e);
-        out.touching = fn.contact || fa.contact || fb_contact;
-        out.active = out.touching || fa.force != 0 || fb.force != 0;
-        if (!out.touching) {
+        out.touching = fn.contact | fa.contact | mask_t<T>(fb_contact);
+        out.active = out.touching | (fa.force != 0) | (added_force != 0);
+        if (none(out.touching)) {
             h.tangential = {};
             h.rolling = {};
             return out;
         }
-        const NormalLoad load{std::max(0.0, out.normal + 2 * (fa.pull_off + fb.pull_off)), fn.stiffness};
-        out.tangential = Tangential::force(p.tangential, h.tangential, k, load);
-        out.rolling_moment = Rolling::moment(p.rolling, h.rolling, k, load);
+        // (a pack: the lanes not touching compute on and are set to zero below; their histories are empty)
+        const NormalLoadT<T> load{smax(T(0), out.normal + 2 * (fa.pull_off + added_pull_off)), fn.stiffness};
+        out.tangential = select(out.touching, Tangential::force(p.tangential, h.tangential, k, load), vec_t<T>(vec_t<T>::Zero()));
+        out.rolling_moment = select(out.touching, Rolling::moment(p.rolling, h.rolling, k, load), vec_t<T>(vec_t<T>::Zero()));
         if constexpr (Ledger) {
             if constexpr (requires { Tangential::stored(p.tangential, h.tangential, load); })
                 e->stored_tangential = Tangential::stored(p.tangential, h.tangential, load);

@@ -10,6 +10,8 @@
 // derives from the lever arms). A positive normal force is repulsive.
 #pragma once
 
+#include "lanes.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -29,36 +31,48 @@ struct PairGeometry {
     double size_1 = 0, size_2 = 0; ///< particle sizes L_i (diameters) for the linear stiffness E*L; size_2 = L_1 for a wall [m]
 };
 
+// Each type below is a template on the lane type T (lanes.hpp): T = double is one contact, and its alias without
+// the T (Kinematics = KinematicsT<double>) is what every law and caller uses; a vector-ready law
+// (`vector_ready`) is also instantiated with a SIMD pack, one contact per lane (repose/simd/).
+
 /// Kinematics of one contact at one step. (Everything fixed for the pair lives in the laws' Params.)
-struct Kinematics {
-    double s = 0;      ///< overlap [m]
-    double s_dot = 0;  ///< overlap rate [m/s]
-    Vec3 n = Vec3::UnitZ();
-    Vec3 v_t = Vec3::Zero();
-    Vec3 w_roll = Vec3::Zero();
-    double dt = 0;     ///< time step [s] (incremental laws integrate their springs with it)
+template <class T>
+struct KinematicsT {
+    T s = 0;      ///< overlap [m]
+    T s_dot = 0;  ///< overlap rate [m/s]
+    vec_t<T> n = vec_t<T>::UnitZ();
+    vec_t<T> v_t = vec_t<T>::Zero();
+    vec_t<T> w_roll = vec_t<T>::Zero();
+    double dt = 0;  ///< time step [s] (incremental laws integrate their springs with it), the same in every lane
 };
+using Kinematics = KinematicsT<double>;
 
 /// The normal load the tangential and rolling laws see.
-struct NormalLoad {
-    double cap = 0;        ///< load N that sets the Coulomb and rolling limits [N], >= 0
-    double stiffness = 0;  ///< normal tangent stiffness k_n [N/m]
+template <class T>
+struct NormalLoadT {
+    T cap = 0;        ///< load N that sets the Coulomb and rolling limits [N], >= 0
+    T stiffness = 0;  ///< normal tangent stiffness k_n [N/m]
 };
+using NormalLoad = NormalLoadT<double>;
 
 /// What the normal law hands on to the other slots.
-struct NormalForce {
-    double force = 0;      ///< normal force incl. damping [N], > 0 repulsive
-    double stiffness = 0;  ///< current elastic tangent stiffness dF/ds [N/m] (tangential/rolling springs scale with it)
-    bool contact = false;  ///< the normal law sees a contact (it resets its history when false)
+template <class T>
+struct NormalForceT {
+    T force = 0;      ///< normal force incl. damping [N], > 0 repulsive
+    T stiffness = 0;  ///< current elastic tangent stiffness dF/ds [N/m] (tangential/rolling springs scale with it)
+    mask_t<T> contact = mask_t<T>(false);  ///< the normal law sees a contact (it resets its history when false)
 };
+using NormalForce = NormalForceT<double>;
 
 /// What a cohesion law adds.
-struct CohesionForce {
-    double force = 0;      ///< adhesive normal force [N] (< 0 attractive), added to the normal force
-    double pull_off = 0;   ///< characteristic adhesion force F_adh >= 0 [N]; raises the friction cap to
-                           ///< mu * (F_total + 2 F_adh) (Thornton & Yin 1991; LAMMPS granular)
-    bool contact = false;  ///< a physical contact persists (JKR neck at negative overlap)
+template <class T>
+struct CohesionForceT {
+    T force = 0;      ///< adhesive normal force [N] (< 0 attractive), added to the normal force
+    T pull_off = 0;   ///< characteristic adhesion force F_adh >= 0 [N]; raises the friction cap to
+                      ///< mu * (F_total + 2 F_adh) (Thornton & Yin 1991; LAMMPS granular)
+    mask_t<T> contact = mask_t<T>(false);  ///< a physical contact persists (JKR neck at negative overlap)
 };
+using CohesionForce = CohesionForceT<double>;
 
 /// What a cohesion law that replaces the normal force (LawInfo::replaces_normal: JKR, EEPA) returns: the whole
 /// normal force, and what the normal law and the cohesion law would have handed on separately.
@@ -70,12 +84,14 @@ struct NormalAdhesiveForce {
 };
 
 /// The composed force of one contact (on body 1).
-struct ContactForce {
-    double normal = 0;            ///< total normal force [N], > 0 repulsive; force on body 1 is -normal*n
-    Vec3 tangential = Vec3::Zero(); ///< tangential force on body 1 [N], acting at the contact point
-    Vec3 rolling_moment = Vec3::Zero(); ///< rolling-resistance moment on body 1 [N m] (body 2 gets -M)
-    bool active = false;          ///< any force acts
-    bool touching = false;        ///< a physical contact exists (overlap or an adhesive neck)
+template <class T>
+struct ContactForceT {
+    T normal = 0;                                ///< total normal force [N], > 0 repulsive; force on body 1 is -normal*n
+    vec_t<T> tangential = vec_t<T>::Zero();      ///< tangential force on body 1 [N], acting at the contact point
+    vec_t<T> rolling_moment = vec_t<T>::Zero();  ///< rolling-resistance moment on body 1 [N m] (body 2 gets -M)
+    mask_t<T> active = mask_t<T>(false);         ///< any force acts
+    mask_t<T> touching = mask_t<T>(false);       ///< a physical contact exists (overlap or an adhesive neck)
 };
+using ContactForce = ContactForceT<double>;
 
 }  // namespace soildem

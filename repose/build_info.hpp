@@ -16,7 +16,8 @@ struct BuildInfo {
     std::string build_type;  ///< e.g. "Release"
     std::string flags;       ///< the build type's C++ flags and the project's options, e.g. "-O3 -DNDEBUG ..."
     std::string target;      ///< "generic x86-64" (the distribution's default) or "-march=native" (SOILDEM_NATIVE)
-    std::string pair_loop;   ///< the pair loop's instruction-set path at run time: "scalar" (the only one so far)
+    std::string pair_loop;   ///< the pair loop's instruction-set path this process chose (simd/pair_loop.hpp):
+                             ///< "scalar", "avx2" or "avx512", bit-identical by construction, recorded all the same
 };
 
 const BuildInfo& build_info();

@@ -13,6 +13,9 @@
 #include "energy_ledger.hpp"
 #include "history_store.hpp"
 #include "neighbour_list.hpp"
+#include "pair_math.hpp"
+#include "simd/pair_kernel.hpp"
+#include "simd/pair_loop.hpp"
 #include "particles.hpp"
 
 #include "contact_laws/cohesion/added_cohesion.hpp"
@@ -60,6 +63,9 @@ public:
 
     /// Builds the neighbour list and the first forces; call once the walls are placed, before step().
     void prime() {
+        pair_loop_ = PairLoop::scalar;
+        if constexpr (Model::vector_ready)  // one species: the kernel broadcasts pp_[0]
+            if (species_ == 1 && !added_on_ && !ledger_) pair_loop_ = current_pair_loop();
         x_at_build_ = p_.x;
         rebuild();
         if (!ledger_) {
@@ -88,6 +94,8 @@ public:
         return 1;
 #endif
     }
+    /// The pair loop this run uses (simd/pair_loop.hpp), decided by prime().
+    const char* pair_loop_used() const { return pair_loop_name(pair_loop_); }
     /// Sum over steps of the live particles: the work done, for particle-steps per second.
     double particle_steps() const { return particle_steps_; }
 
@@ -436,17 +444,8 @@ private:
         }
         const bool onset = !reach_[k];
         reach_[k] = 1;
-        const double dist = std::sqrt(dist2);
-        Kinematics kin;
-        kin.n = d * (1 / dist);  // one division, not three
-        kin.s = ri + rj - dist;
-        const Vec3 v_rel = p_.v[i] - p_.v[j] + (ri * p_.w[i] + rj * p_.w[j]).cross(kin.n);
-        kin.s_dot = v_rel.dot(kin.n);
+        const Kinematics kin = pair_kinematics<double>(d, dist2, ri, rj, p_.v[i] - p_.v[j], p_.w[i], p_.w[j], dt_);
         out.impact_speed = onset ? kin.s_dot : 0.0;
-        kin.v_t = v_rel - kin.s_dot * kin.n;
-        const Vec3 w_rel = p_.w[i] - p_.w[j];
-        kin.w_roll = w_rel - w_rel.dot(kin.n) * kin.n;
-        kin.dt = dt_;
         const ContactForce c = [&] {  // off: the force alone, as it always was
             if constexpr (Ledger) {
                 ContactEnergy energy;
@@ -468,11 +467,101 @@ private:
             return;
         }
         out.active = 1;
-        out.force = -c.normal * kin.n + c.tangential;
-        const Vec3 lever_t = kin.n.cross(c.tangential);
-        out.torque_i = ri * lever_t + c.rolling_moment;
-        out.torque_j = rj * lever_t - c.rolling_moment;
-        out.overlap_ratio = kin.s / std::min(ri, rj);
+        const PairLoadT<double> load = pair_load<double>(kin, c, ri, rj);
+        out.force = load.force;
+        out.torque_i = load.torque_i;
+        out.torque_j = load.torque_j;
+        out.overlap_ratio = load.overlap_ratio;
+    }
+
+    /// The W pairs from k0 on, through the vector kernel, written to out[0..W): the scalar loop's pair_contact<false>
+    /// in every bit. The kernel does the arithmetic; the reach, the onset and the history are kept here, per pair, as
+    /// pair_contact keeps them (the vector-ready models keep no law history).
+    template <int W>
+    void vector_block(std::size_t k0, PairBlock<W>& b, Slot* out) {
+        for (int l = 0; l < W; ++l) {
+            const int i = pair_i_[k0 + l], j = pair_j_[k0 + l];
+            const Vec3 d = p_.x[j] - p_.x[i], dv = p_.v[i] - p_.v[j];
+            for (int c = 0; c < 3; ++c) {
+                b.d[c][l] = d[c];
+                b.dv[c][l] = dv[c];
+                b.wi[c][l] = p_.w[i][c];
+                b.wj[c][l] = p_.w[j][c];
+            }
+            b.ri[l] = p_.radius[i];
+            b.rj[l] = p_.radius[j];
+        }
+        LawHistories none{};
+        pair_kernel<Model, W>(pp_[0], Model::range(pp_[0]), dt_, none, no_added_, b);
+        for (int l = 0; l < W; ++l) {
+            const std::size_t k = k0 + l;
+            Slot& s = out[l];
+            if (!(b.reach >> l & 1u)) {
+                if (reach_[k]) {
+                    for_pair_stores([&](auto& store) { store[k] = {}; });
+                    reach_[k] = 0;
+                }
+                s.active = 0;
+                s.impact_speed = 0;
+                continue;
+            }
+            const bool onset = !reach_[k];
+            reach_[k] = 1;
+            s.impact_speed = onset ? b.s_dot[l] : 0.0;
+            s.active = b.active >> l & 1u;
+            if (!s.active) continue;
+            s.force = Vec3(b.force[0][l], b.force[1][l], b.force[2][l]);
+            s.torque_i = Vec3(b.torque_i[0][l], b.torque_i[1][l], b.torque_i[2][l]);
+            s.torque_j = Vec3(b.torque_j[0][l], b.torque_j[1][l], b.torque_j[2][l]);
+            s.overlap_ratio = b.overlap_ratio[l];
+        }
+    }
+
+    /// Every pair's slot through the vector kernel, W pairs a block (the last partial block through pair_contact),
+    /// gathered in pair order as the scalar loop gathers them.
+    template <int W, class Gather>
+    void vector_pairs(Gather& gather) {
+        const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair_i_.size()), full = m - m % W;
+        if (threads() == 1) {
+            PairBlock<W> b;
+            Slot s[W];
+            for (std::ptrdiff_t k0 = 0; k0 < full; k0 += W) {
+                vector_block<W>(static_cast<std::size_t>(k0), b, s);
+                for (int l = 0; l < W; ++l) gather(k0 + l, s[l]);
+            }
+            for (std::ptrdiff_t k = full; k < m; ++k) {
+                Slot one;
+                pair_contact<false>(static_cast<std::size_t>(k), one);
+                gather(k, one);
+            }
+            return;
+        }
+        slot_.resize(pair_i_.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k0 = 0; k0 < full; k0 += W) {
+            PairBlock<W> b;
+            vector_block<W>(static_cast<std::size_t>(k0), b, &slot_[k0]);
+        }
+        for (std::ptrdiff_t k = full; k < m; ++k) pair_contact<false>(static_cast<std::size_t>(k), slot_[k]);
+        for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
+    }
+
+    /// The vector loop when prime() chose one (a vector-ready model; never with the ledger): true if it ran.
+    template <bool Ledger, class Gather>
+    bool vector_pairs_if_ready([[maybe_unused]] Gather& gather) {
+#ifdef SOILDEM_VECTOR_KERNELS
+        if constexpr (!Ledger && Model::vector_ready) {
+            if (pair_loop_ == PairLoop::avx512) {
+                vector_pairs<8>(gather);
+                return true;
+            }
+            if (pair_loop_ == PairLoop::avx2) {
+                vector_pairs<4>(gather);
+                return true;
+            }
+        }
+#endif
+        return false;
     }
 
     /// A bonded pair: the contact's force `c` plus the bond's (contact point mid-gap, lever arms R_i - s/2).
@@ -579,17 +668,19 @@ private:
             p_.torque[j] += s.torque_j;
             worst = std::max(worst, s.overlap_ratio);
         };
-        if (threads() == 1) {
-            for (std::ptrdiff_t k = 0; k < m; ++k) {  // same arithmetic, same order, one pass, no stored slot
-                Slot s;
-                pair_contact<Ledger>(static_cast<std::size_t>(k), s);
-                gather(k, s);
-            }
-        } else {  // the slots (96 bytes a pair) exist only for a run on several threads
-            slot_.resize(pair_i_.size());
+        if (!vector_pairs_if_ready<Ledger>(gather)) {
+            if (threads() == 1) {
+                for (std::ptrdiff_t k = 0; k < m; ++k) {  // same arithmetic, same order, one pass, no stored slot
+                    Slot s;
+                    pair_contact<Ledger>(static_cast<std::size_t>(k), s);
+                    gather(k, s);
+                }
+            } else {  // the slots (96 bytes a pair) exist only for a run on several threads
+                slot_.resize(pair_i_.size());
 #pragma omp parallel for schedule(static)
-            for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact<Ledger>(static_cast<std::size_t>(k), slot_[k]);
-            for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
+                for (std::ptrdiff_t k = 0; k < m; ++k) pair_contact<Ledger>(static_cast<std::size_t>(k), slot_[k]);
+                for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);
+            }
         }
         const Vec3 cyl_v(0, 0, cylinder_.velocity);
         // cheap bounds first: most particles are nowhere near a wall
@@ -666,6 +757,7 @@ private:
     bool need_rebuild_ = false;
 
     std::vector<int> pair_i_, pair_j_;
+    PairLoop pair_loop_ = PairLoop::scalar;  // prime() chooses
     PairHistories<LawHistories> hist_;
     // the added cohesion's pair histories, only in a run that adds cohesion to some pair (added_on_); without,
     // every pair reads the untouched no_added_ (a law reads or writes it only where its pair adds cohesion)

@@ -63,6 +63,7 @@ nlohmann::json result_json(const ReposeResult& r) {
     j["fill_settled"] = r.fill_settled;
     j["final_settled"] = r.final_settled;
     j["threads"] = r.threads;
+    j["pair_loop"] = r.pair_loop;
     j["neighbour_rebuilds"] = r.neighbour_rebuilds;
     j["neighbour_pairs"] = r.neighbour_pairs;
     j["build"] = build_label();  // which build made it (build_info.hpp): a resume across builds is refused

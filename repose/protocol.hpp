@@ -131,6 +131,7 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
         res.neighbour_rebuilds = engine.rebuilds();
         res.neighbour_pairs = engine.pairs();
         res.contacts = engine.contacts();
+        res.pair_loop = engine.pair_loop_used();
         if (engine.energy_ledger_on()) res.energy = engine.energy_terms();
         res.simulated_time = engine.time();
         res.wall_time = std::chrono::duration<double>(clock::now() - started).count();
@@ -382,6 +383,14 @@ ReposeResult run_protocol(const ReposeConfig& cfg, const ProgressFn& progress, d
         for (long k = 0; k < cfg.numerics.benchmark_steps; ++k) engine.step();
         res.benchmark_wall_time = std::chrono::duration<double>(clock::now() - t0).count();
         res.benchmark_particle_steps_per_s = (engine.particle_steps() - work0) / res.benchmark_wall_time;
+        const Particles& p = engine.particles();  // the state the timed steps reached (a pair loop's check compares it)
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.alive[i]) {
+                res.position.push_back(p.x[i]);
+                res.velocity.push_back(p.v[i]);
+                res.angular_velocity.push_back(p.w[i]);
+                res.radius.push_back(p.radius[i]);
+            }
         finish();
         return res;
     }

@@ -45,6 +45,7 @@ struct ReposeResult {
     std::vector<double> settle_time, settle_height;  ///< H [m] every 10 ms of the final settle, from its start [s]
     bool fill_settled = false, final_settled = false;  ///< kinetic-energy threshold reached in time
     int threads = 1;
+    std::string pair_loop = "scalar";     ///< the pair loop the run used (simd/pair_loop.hpp)
     long neighbour_rebuilds = 0;          ///< Verlet-list rebuilds over the run
     std::size_t neighbour_pairs = 0;      ///< pairs in the list at the end
     std::size_t contacts = 0;             ///< pairs exerting a force at the end
@@ -54,7 +55,7 @@ struct ReposeResult {
     double benchmark_particle_steps_per_s = 0;
     std::vector<Vec3> fill_position;      ///< the packing after the fill (for a peer code's identical case)
     std::vector<double> fill_radius;
-    // final state of the particles on the base (carried ones excluded)
+    // final state of the particles on the base (carried ones excluded); the benchmark case: every live particle
     std::vector<Vec3> position, velocity, angular_velocity;
     std::vector<double> radius;
 };

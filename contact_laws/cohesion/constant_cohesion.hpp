@@ -29,9 +29,14 @@ struct ConstantCohesion {
         return {spec.force_fraction * kGravity * g.mass_min, spec.adhesive_distance};
     }
     static double range(const Params& p) { return p.distance; }
-    static CohesionForce force(const Params& p, History&, const Kinematics& k) {
-        if (k.s <= -p.distance || (k.s <= 0 && p.distance == 0)) return {};
-        return {-p.force, p.force, false};
+    static constexpr bool vector_ready = true;  ///< force() is written in lanes.hpp's vocabulary
+    /// Out of range: s <= -delta_a, or (delta_a = 0) s <= 0, written as one comparison per case because delta_a
+    /// is the same in every lane.
+    template <class T>
+    static CohesionForceT<T> force(const Params& p, History&, const KinematicsT<T>& k) {
+        const mask_t<T> out = p.distance == 0 ? mask_t<T>(k.s <= 0) : mask_t<T>(k.s <= -p.distance);
+        if (all(out)) return {};
+        return {select(out, T(0), T(-p.force)), select(out, T(0), T(p.force)), mask_t<T>(false)};
     }
     static double potential(const Params& p, double s) {
         if (s <= -p.distance || (s <= 0 && p.distance == 0)) return 0;

@@ -29,11 +29,14 @@ struct LinearCohesion {
         return {spec.stiffness_fraction * linear_stiffness(mat, g, spec), spec.adhesive_distance};
     }
     static double range(const Params& p) { return p.distance; }
-    static CohesionForce force(const Params& p, History&, const Kinematics& k) {
-        const double reach = k.s + p.distance;
-        if (reach <= 0) return {};
-        const double f = p.stiffness * reach;
-        return {-f, f, false};
+    static constexpr bool vector_ready = true;  ///< force() is written in lanes.hpp's vocabulary
+    template <class T>
+    static CohesionForceT<T> force(const Params& p, History&, const KinematicsT<T>& k) {
+        const T reach = k.s + p.distance;
+        const mask_t<T> out = reach <= 0;
+        if (all(out)) return {};
+        const T f = p.stiffness * reach;
+        return {select(out, T(0), -f), select(out, T(0), f), mask_t<T>(false)};
     }
     static double potential(const Params& p, double s) {
         const double reach = s + p.distance;

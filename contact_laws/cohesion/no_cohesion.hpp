@@ -13,7 +13,9 @@ struct NoCohesion {
     struct History {};
     static Params make(const PairMaterial&, const PairGeometry&, const InteractionSpec&) { return {}; }
     static double range(const Params&) { return 0; }
-    static CohesionForce force(const Params&, History&, const Kinematics&) { return {}; }
+    static constexpr bool vector_ready = true;
+    template <class T>
+    static CohesionForceT<T> force(const Params&, History&, const KinematicsT<T>&) { return {}; }
 };
 
 }  // namespace soildem

@@ -53,13 +53,16 @@ struct HertzSpringDashpot {
         return 2.868266 * std::pow(g.mass_eff * g.mass_eff / (g.radius_eff * m.young_eff * m.young_eff * speed), 0.2);
     }
 
-    static NormalForce force(const Params& p, History&, const Kinematics& k) {
-        if (k.s <= 0) return {};
-        const double root = std::sqrt(k.s);
-        const double quarter = std::sqrt(root);
-        double f = p.k_hertz * k.s * root + p.damping * quarter * k.s_dot;
-        if (f < 0) f = 0;
-        return {f, 1.5 * p.k_hertz * root, true};
+    static constexpr bool vector_ready = true;  ///< force() is written in lanes.hpp's vocabulary
+    template <class T>
+    static NormalForceT<T> force(const Params& p, History&, const KinematicsT<T>& k) {
+        const mask_t<T> apart = k.s <= 0;
+        if (all(apart)) return {};
+        const T root = sqrt(k.s);
+        const T quarter = sqrt(root);
+        T f = p.k_hertz * k.s * root + p.damping * quarter * k.s_dot;
+        f = select(f < 0, T(0), f);
+        return {select(apart, T(0), f), select(apart, T(0), 1.5 * p.k_hertz * root), !apart};
     }
 
     /// The ledger's terms for the force `f` this law returned at k.s.

@@ -51,11 +51,14 @@ struct LinearSpringDashpot {
         return M_PI * std::sqrt(g.mass_eff / linear_stiffness(m, g, spec));
     }
 
-    static NormalForce force(const Params& p, History&, const Kinematics& k) {
-        if (k.s <= 0) return {};
-        double f = p.stiffness * k.s + p.damping * k.s_dot;
-        if (p.clip && f < 0) f = 0;
-        return {f, p.stiffness, true};
+    static constexpr bool vector_ready = true;  ///< force() is written in lanes.hpp's vocabulary
+    template <class T>
+    static NormalForceT<T> force(const Params& p, History&, const KinematicsT<T>& k) {
+        const mask_t<T> apart = k.s <= 0;
+        if (all(apart)) return {};
+        T f = p.stiffness * k.s + p.damping * k.s_dot;
+        if (p.clip) f = select(f < 0, T(0), f);
+        return {select(apart, T(0), f), select(apart, T(0), T(p.stiffness)), !apart};
     }
 
     /// The ledger's terms for the force `f` this law returned at k.s.

@@ -12,7 +12,9 @@ struct NoRolling {
     struct Params {};
     struct History {};
     static Params make(const PairMaterial&, const PairGeometry&, const InteractionSpec&) { return {}; }
-    static Vec3 moment(const Params&, History&, const Kinematics&, const NormalLoad&) { return Vec3::Zero(); }
+    static constexpr bool vector_ready = true;
+    template <class T>
+    static vec_t<T> moment(const Params&, History&, const KinematicsT<T>&, const NormalLoadT<T>&) { return vec_t<T>::Zero(); }
 };
 
 }  // namespace soildem

@@ -26,12 +26,15 @@ struct CoulombLimit {
     static Params make(const PairMaterial&, const PairGeometry& g, const InteractionSpec& spec) {
         return {spec.friction_static, spec.friction_dynamic, g.mass_tangential};
     }
-    static Vec3 force(const Params& p, History&, const Kinematics& k, const NormalLoad& load) {
-        const double speed = k.v_t.norm();
-        if (speed == 0) return Vec3::Zero();
-        const double stop = p.mass_tangential * speed / k.dt;
-        const double f = stop <= p.mu_static * load.cap ? stop : p.mu_dynamic * load.cap;
-        return (-f / speed) * k.v_t;
+    static constexpr bool vector_ready = true;  ///< force() is written in lanes.hpp's vocabulary
+    template <class T>
+    static vec_t<T> force(const Params& p, History&, const KinematicsT<T>& k, const NormalLoadT<T>& load) {
+        const T speed = k.v_t.norm();
+        const mask_t<T> still = speed == 0;
+        if (all(still)) return vec_t<T>::Zero();
+        const T stop = p.mass_tangential * speed / k.dt;
+        const T f = select(stop <= p.mu_static * load.cap, stop, p.mu_dynamic * load.cap);
+        return select(still, vec_t<T>(vec_t<T>::Zero()), vec_t<T>((-f / speed) * k.v_t));
     }
 };
 

@@ -38,3 +38,6 @@ endforeach()
 
 # The neighbour search against the all-pairs search (instant)
 soildem_boost_test(TARGET test_neighbour_list NAME neighbour_list SOURCE test_neighbour_list.cpp LIBS soildem_repose LABEL repose TIMEOUT 60)
+
+# The vector pair loops against the scalar loop, bit for bit, on every vector-ready model (~30 s)
+soildem_boost_test(TARGET test_pair_loop NAME pair_loop SOURCE test_pair_loop.cpp LIBS soildem_repose LABEL repose TIMEOUT 180)
