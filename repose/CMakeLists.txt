@@ -53,11 +53,12 @@ target_compile_definitions(soildem_repose PRIVATE SOILDEM_PROTOCOL_PARTS=${SOILD
 # The vector pair loop (simd/pair_loop.hpp): its kernels compiled for AVX2 and for AVX-512F, each file alone with its
 # instruction set (the rest of the binary stays generic x86-64 and chooses at run time). -ffp-contract=off as the
 # project's, again here: with FMA available GCC could otherwise contract a * b + c into one FMA, which rounds once.
-# (-mfma beside -mavx512f only because Eigen's headers refuse AVX-512 without it; every AVX-512F CPU has FMA.)
+# (-mfma beside -mavx512f only because Eigen's headers refuse AVX-512 without it; every AVX-512F CPU has FMA. GCC 12's
+# own AVX-512 headers warn of an uninitialised _mm512_undefined_pd, a false positive, GCC PR 105593.)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_sources(soildem_repose PRIVATE simd/pair_kernel_avx2.cpp simd/pair_kernel_avx512.cpp)
   set_source_files_properties(simd/pair_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
-  set_source_files_properties(simd/pair_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
+  set_source_files_properties(simd/pair_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off;-Wno-maybe-uninitialized")
   target_compile_definitions(soildem_repose PUBLIC SOILDEM_VECTOR_KERNELS=1)
 endif()
 set_source_files_properties(build_info.cpp PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR})

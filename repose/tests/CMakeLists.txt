@@ -41,3 +41,9 @@ soildem_boost_test(TARGET test_neighbour_list NAME neighbour_list SOURCE test_ne
 
 # The vector pair loops against the scalar loop, bit for bit, on every vector-ready model (~30 s)
 soildem_boost_test(TARGET test_pair_loop NAME pair_loop SOURCE test_pair_loop.cpp LIBS soildem_repose LABEL repose TIMEOUT 180)
+
+# The pair-kernel objects: no inline function escaped with AVX encodings, no FMA (instant)
+if(TARGET soildem_repose AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME pair_kernel_objects COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_objects.py $<TARGET_FILE:soildem_repose>)
+  set_tests_properties(pair_kernel_objects PROPERTIES LABELS repose TIMEOUT 60)
+endif()

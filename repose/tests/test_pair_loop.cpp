@@ -7,13 +7,19 @@
 #define BOOST_TEST_MODULE pair_loop
 #include <boost/test/unit_test.hpp>
 
+#include "contact_laws/laws.hpp"
 #include "reduced_case.hpp"
 #include "repose/build_info.hpp"
+#include "repose/pair_math.hpp"
+#include "repose/simd/pair_kernel.hpp"
 #include "repose/config.hpp"
 #include "repose/repose.hpp"
 #include "repose/simd/pair_loop.hpp"
 
+#include <bit>
+#include <cstdint>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -68,7 +74,116 @@ void check_identical(const ReposeResult& scalar, const ReposeResult& vector, con
     }
 }
 
+// ---- the kernel alone, lane by lane, against the scalar arithmetic on contrived contacts ------------------------
+// The runs above meet few edge cases; here every lane is drawn from a mix that includes them: pairs beyond reach,
+// within the cohesion's gap, exactly touching (s = 0, not a contact), at rest relative to each other (v_t exactly
+// 0: the Coulomb law's speed == 0 branch), sticking and sliding, separating fast enough for the Hertz dashpot to
+// pull (the clip to 0), and -0.0 components. The reference is what Engine::pair_contact computes for the pair.
+
+constexpr double kR = 2.5e-3, kRho = 2650;
+const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+
+template <int W>
+PairBlock<W> random_block(std::mt19937_64& g) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::uniform_int_distribution<int> kind(0, 7);
+    PairBlock<W> b{};
+    for (int l = 0; l < W; ++l) {
+        Vec3 d(u(g), u(g), u(g));
+        const int k = kind(g);
+        const double gap = k == 0 ? 1e-3 : k == 1 ? 0.1e-3 : k == 2 ? 0.0 : -0.05e-3 * (1 + u(g));  // > 0 apart
+        d *= (2 * kR + gap) / d.norm();
+        if (k == 2) d = Vec3(0, 0, 2 * kR);  // exactly touching
+        Vec3 dv(u(g), u(g), u(g)), wi(u(g), u(g), u(g)), wj(u(g), u(g), u(g));
+        dv *= 0.3;
+        wi *= 50;
+        wj *= 50;
+        if (k == 3) dv = wi = wj = Vec3(0.0, -0.0, 0.0);  // no relative motion at all
+        if (k == 4) dv = -2.0 * d.normalized();            // separating at 2 m/s: the dashpot pulls
+        for (int c = 0; c < 3; ++c) {
+            b.d[c][l] = d[c];
+            b.dv[c][l] = dv[c];
+            b.wi[c][l] = wi[c];
+            b.wj[c][l] = wj[c];
+        }
+        b.ri[l] = kR;
+        b.rj[l] = kR;
+    }
+    return b;
+}
+
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+/// Blocks through pair_kernel<Model, W>, each lane compared with the scalar arithmetic; returns the lanes that
+/// were active (so the caller can see the cases were met).
+template <class Model, int W>
+long compare_kernel(const InteractionSpec& spec, int blocks, long& mismatches) {
+    const typename Model::Params p = Model::make(mix(Material{1.4e6, 0.35, kRho}, Material{1.4e6, 0.35, kRho}),
+                                                 sphere_sphere(kR, kMass, kR, kMass), spec);
+    const double dt = 2e-5, range = Model::range(p);
+    std::mt19937_64 g(7);
+    long active = 0;
+    for (int n = 0; n < blocks; ++n) {
+        PairBlock<W> b = random_block<W>(g);
+        const PairBlock<W> in = b;
+        typename Model::LawHistories h{};
+        AddedCohesion::History added{};
+        pair_kernel<Model, W>(p, range, dt, h, added, b);
+        for (int l = 0; l < W; ++l) {
+            const Vec3 d(in.d[0][l], in.d[1][l], in.d[2][l]), dv(in.dv[0][l], in.dv[1][l], in.dv[2][l]);
+            const Vec3 wi(in.wi[0][l], in.wi[1][l], in.wi[2][l]), wj(in.wj[0][l], in.wj[1][l], in.wj[2][l]);
+            const double dist2 = d.squaredNorm(), reach = kR + kR + range;
+            const bool within = !(dist2 >= reach * reach);
+            mismatches += within != bool(b.reach >> l & 1u);
+            if (!within) continue;
+            const Kinematics kin = pair_kinematics<double>(d, dist2, kR, kR, dv, wi, wj, dt);
+            typename Model::LawHistories hs{};
+            AddedCohesion::History as{};
+            const ContactForce c = Model::force(p, hs, as, kin);
+            mismatches += !same(kin.s_dot, b.s_dot[l]);
+            mismatches += c.active != bool(b.active >> l & 1u);
+            if (!c.active) continue;
+            ++active;
+            const PairLoadT<double> o = pair_load<double>(kin, c, kR, kR);
+            for (int k = 0; k < 3; ++k)
+                mismatches += !same(o.force[k], b.force[k][l]) + !same(o.torque_i[k], b.torque_i[k][l]) +
+                              !same(o.torque_j[k], b.torque_j[k][l]);
+            mismatches += !same(o.overlap_ratio, b.overlap_ratio[l]);
+        }
+    }
+    return active;
+}
+
+template <class Model>
+void check_kernels(const InteractionSpec& spec, const std::string& what) {
+    for (PairLoop loop : vector_loops()) {
+        long mismatches = 0, active = 0;
+        if (loop == PairLoop::avx2) active = compare_kernel<Model, 4>(spec, 5000, mismatches);
+        else active = compare_kernel<Model, 8>(spec, 2500, mismatches);
+        BOOST_TEST_CONTEXT(what << " on " << pair_loop_name(loop)) {
+            BOOST_TEST(mismatches == 0);
+            BOOST_TEST(active > 5000);  // of 20 000 lanes, about 5/8 within reach
+        }
+    }
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(the_kernels_compute_each_lane_as_the_scalar_loop_does) {
+    InteractionSpec spec;
+    spec.friction_static = 0.5;
+    spec.friction_dynamic = 0.4;
+    spec.stiffness_fraction = 0.05;
+    spec.force_fraction = 0.5;
+    spec.adhesive_distance = 0.2e-3;
+    check_kernels<Combination<HertzSpringDashpot, CoulombLimit, LinearCohesion, NoRolling>>(spec, "HSD-coulomb-linear");
+    check_kernels<Combination<HertzSpringDashpot, CoulombLimit, ConstantCohesion, NoRolling>>(spec, "HSD-coulomb-constant");
+    check_kernels<Combination<LinearSpringDashpot, CoulombLimit, NoCohesion, NoRolling>>(spec, "LSD-coulomb-none");
+    spec.lsd_clip_tension = true;
+    check_kernels<Combination<LinearSpringDashpot, CoulombLimit, LinearCohesion, NoRolling>>(spec, "LSD-coulomb-linear, clipped");
+    spec.adhesive_distance = 0;  // constant cohesion at contact only
+    check_kernels<Combination<LinearSpringDashpot, CoulombLimit, ConstantCohesion, NoRolling>>(spec, "LSD-coulomb-constant at contact");
+}
 
 BOOST_AUTO_TEST_CASE(every_vector_ready_model_matches_the_scalar_loop_bit_for_bit) {
     const std::vector<PairLoop> loops = vector_loops();
