@@ -10,6 +10,7 @@
 #include "soils/src/run_cache.hpp"
 #include "soils/src/sweep.hpp"
 #include "repose/build_info.hpp"
+#include "repose/simd/pair_loop.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -166,8 +167,9 @@ BOOST_AUTO_TEST_CASE(runs_are_not_resumed_across_builds) {
     BOOST_TEST(build_info().compiler ==
                "GNU " + std::to_string(__GNUC__) + "." + std::to_string(__GNUC_MINOR__) + "." + std::to_string(__GNUC_PATCHLEVEL__));
 #endif
-    BOOST_TEST(build_info().pair_loop == "scalar");
-    BOOST_TEST(build_info().flags.find("-fno-math-errno") != std::string::npos, build_info().flags);  // the project's option
+    BOOST_TEST(build_info().pair_loop == pair_loop_name(current_pair_loop()));  // the process's choice
+    BOOST_TEST(build_info().flags.find("-fno-math-errno") != std::string::npos, build_info().flags);  // the project's options
+    BOOST_TEST(build_info().flags.find("-ffp-contract=off") != std::string::npos, build_info().flags);
     const auto refusal = [](const std::function<void()>& f) {
         try {
             f();
