@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 #include <type_traits>
 
 namespace soildem {
@@ -38,16 +39,12 @@ struct Combination {
     using Cohesion = CohesionLaw;
     using Rolling = RollingLaw;
     static constexpr bool has_bond = Cohesion::info.parallel;
-    /// Every law's force is written in lanes.hpp's vocabulary (`vector_ready`) and keeps no history, so the
-    /// vector pair loop (repose/simd/) can evaluate several contacts of this model at once.
+    /// Every law's force is written in lanes.hpp's vocabulary (`vector_ready`; a history, if it keeps one, as a
+    /// HistoryT<T>), so the vector pair loop (repose/simd/) can evaluate several contacts of this model at once.
     template <class L>
     static constexpr bool ready = requires { requires L::vector_ready; };
     static constexpr bool vector_ready = ready<Normal> && ready<Tangential> && ready<Cohesion> && ready<Rolling> &&
-                                         !has_bond && !Cohesion::info.replaces_normal &&
-                                         std::is_empty_v<typename Normal::History> &&
-                                         std::is_empty_v<typename Tangential::History> &&
-                                         std::is_empty_v<typename Cohesion::History> &&
-                                         std::is_empty_v<typename Rolling::History>;
+                                         !has_bond && !Cohesion::info.replaces_normal;
 
     struct Params {
         typename Normal::Params normal;
@@ -56,13 +53,27 @@ struct Combination {
         typename Rolling::Params rolling;
         AddedCohesion::Params added;
     };
-    /// What every contact keeps: the four laws' histories (an empty one, HSD's, Coulomb's, ..., takes no space).
-    struct LawHistories {
-        [[no_unique_address]] typename Normal::History normal;
-        [[no_unique_address]] typename Tangential::History tangential;
-        [[no_unique_address]] typename Cohesion::History cohesion;
-        [[no_unique_address]] typename Rolling::History rolling;
+    /// A law's history for lane type T: its HistoryT<T> if it has one (History = HistoryT<double>), else History.
+    template <class L, class T>
+    struct HistoryOf {
+        using type = typename L::History;
     };
+    template <class L, class T>
+        requires requires { typename L::template HistoryT<T>; }
+    struct HistoryOf<L, T> {
+        using type = typename L::template HistoryT<T>;
+    };
+    /// What every contact keeps: the four laws' histories (an empty one, HSD's, Coulomb's, ..., takes no space);
+    /// T = a pack: one contact's per lane (the vector loop).
+    template <class T>
+    struct LawHistoriesT {
+        [[no_unique_address]] typename HistoryOf<Normal, T>::type normal;
+        [[no_unique_address]] typename HistoryOf<Tangential, T>::type tangential;
+        [[no_unique_address]] typename HistoryOf<Cohesion, T>::type cohesion;
+        [[no_unique_address]] typename HistoryOf<Rolling, T>::type rolling;
+        auto laws() { return std::tie(normal, tangential, cohesion, rolling); }
+    };
+    using LawHistories = LawHistoriesT<double>;
     /// The whole history, the added cohesion's beside the laws' (a wall contact, a two-body run). The engine keeps
     /// the added part of its pairs in a store of its own that exists only when a run adds cohesion: 24 bytes of
     /// every pair's 152 (HSD-mindlin + rolling C) were otherwise spent on nothing.
@@ -92,8 +103,8 @@ struct Combination {
     /// T = double is one contact; T = a pack (vector_ready models only, without added cohesion or the ledger) is
     /// one contact per lane, each lane's arithmetic the scalar one (lanes.hpp).
     template <bool Ledger = false, class T = double>
-    static ContactForceT<T> force(const Params& p, LawHistories& h, AddedCohesion::History& added, const KinematicsT<T>& k,
-                                  ContactEnergy* e = nullptr) {
+    static ContactForceT<T> force(const Params& p, LawHistoriesT<T>& h, AddedCohesion::History& added,
+                                  const KinematicsT<T>& k, ContactEnergy* e = nullptr) {
         constexpr bool scalar = std::is_same_v<T, double>;
         static_assert(scalar || (vector_ready && !Ledger), "a pack runs only vector-ready models, without the ledger");
         [[maybe_unused]] std::conditional_t<Ledger, typename Cohesion::History, NoCopy> cohesion_before{};  // off: nothing
@@ -132,10 +143,14 @@ struct Combination {
             h.rolling = {};
             return out;
         }
-        // (a pack: the lanes not touching compute on and are set to zero below; their histories are empty)
+        // (a pack: the lanes not touching compute on, and their forces and histories are reset below)
         const NormalLoadT<T> load{smax(T(0), out.normal + 2 * (fa.pull_off + added_pull_off)), fn.stiffness};
         out.tangential = select(out.touching, Tangential::force(p.tangential, h.tangential, k, load), vec_t<T>(vec_t<T>::Zero()));
         out.rolling_moment = select(out.touching, Rolling::moment(p.rolling, h.rolling, k, load), vec_t<T>(vec_t<T>::Zero()));
+        if constexpr (!scalar) {
+            reset_where(!out.touching, h.tangential);
+            reset_where(!out.touching, h.rolling);
+        }
         if constexpr (Ledger) {
             if constexpr (requires { Tangential::stored(p.tangential, h.tangential, load); })
                 e->stored_tangential = Tangential::stored(p.tangential, h.tangential, load);

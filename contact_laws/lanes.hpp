@@ -16,6 +16,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace soildem {
 
@@ -38,10 +42,56 @@ inline bool all(bool m) { return m; }
 inline bool any(bool m) { return m; }
 inline bool none(bool m) { return !m; }
 inline double select(bool m, double a, double b) { return m ? a : b; }
-inline Eigen::Vector3d select(bool m, const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return m ? a : b; }
+/// (a reference to the side taken, no copy: assign it or return it by value within the same expression)
+inline const Eigen::Vector3d& select(bool m, const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return m ? a : b; }
+/// `m ? a() : b()`, lazily: for one contact only the side taken is computed (a pack computes both and selects).
+template <class A, class B>
+inline auto pick(bool m, A&& a, B&& b) -> decltype(a()) {
+    return m ? a() : b();
+}
 /// std::max(a, b): `a < b ? b : a`.
 inline double smax(double a, double b) { return std::max(a, b); }
 /// std::min(a, b): `b < a ? b : a`.
 inline double smin(double a, double b) { return std::min(a, b); }
+
+// ---- a law's history, field by field ---------------------------------------------------------------------------
+// A vector-ready law that keeps a history declares it as `template <class T> struct HistoryT` (History =
+// HistoryT<double>) whose `fields()` ties its members (vec_t<T>, T or mask_t<T>): the vector loop stages them per
+// lane and a pack resets the lanes whose contact ended, without a second list of the fields.
+
+/// f(field) for each field of h (nothing for a history without fields).
+template <class H, class F>
+inline void for_each_field(H& h, F&& f) {
+    if constexpr (requires { h.fields(); }) std::apply([&](auto&... x) { (f(x), ...); }, h.fields());
+}
+/// f(field of a, the same field of b) for each field.
+template <class H, class F>
+inline void for_each_field(H& a, H& b, F&& f) {
+    if constexpr (requires { a.fields(); }) {
+        auto ta = a.fields();
+        auto tb = b.fields();
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (f(std::get<I>(ta), std::get<I>(tb)), ...);
+        }(std::make_index_sequence<std::tuple_size_v<decltype(ta)>>{});
+    }
+}
+/// How many doubles a history's fields take in one lane (a vector 3, a number or a flag 1).
+template <class H>
+constexpr int history_doubles() {
+    int n = 0;
+    if constexpr (requires(H& h) { h.fields(); }) {
+        using Fields = decltype(std::declval<H&>().fields());
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((n += std::is_same_v<std::remove_cvref_t<std::tuple_element_t<I, Fields>>, Eigen::Vector3d> ? 3 : 1), ...);
+        }(std::make_index_sequence<std::tuple_size_v<Fields>>{});
+    }
+    return n;
+}
+/// Lanes where `ended` holds get a fresh history (a pack; one contact returns before it has to).
+template <class H, class M>
+inline void reset_where(const M& ended, H& h) {
+    H fresh{};
+    for_each_field(h, fresh, [&](auto& x, auto& y) { x = select(ended, y, x); });
+}
 
 }  // namespace soildem

@@ -467,18 +467,14 @@ private:
             return;
         }
         out.active = 1;
-        const PairLoadT<double> load = pair_load<double>(kin, c, ri, rj);
-        out.force = load.force;
-        out.torque_i = load.torque_i;
-        out.torque_j = load.torque_j;
-        out.overlap_ratio = load.overlap_ratio;
+        pair_load<double>(kin, c, ri, rj, out.force, out.torque_i, out.torque_j, out.overlap_ratio);
     }
 
     /// The W pairs from k0 on, through the vector kernel, written to out[0..W): the scalar loop's pair_contact<false>
-    /// in every bit. The kernel does the arithmetic; the reach, the onset and the history are kept here, per pair, as
-    /// pair_contact keeps them (the vector-ready models keep no law history).
+    /// in every bit. The kernel does the arithmetic (the laws' histories staged into the block and back); the reach,
+    /// the onset and the reset of a history are kept here, per pair, as pair_contact keeps them.
     template <int W>
-    void vector_block(std::size_t k0, PairBlock<W>& b, Slot* out) {
+    void vector_block(std::size_t k0, PairBlockFor<Model, W>& b, Slot* out) {
         for (int l = 0; l < W; ++l) {
             const int i = pair_i_[k0 + l], j = pair_j_[k0 + l];
             const Vec3 d = p_.x[j] - p_.x[i], dv = p_.v[i] - p_.v[j];
@@ -490,9 +486,9 @@ private:
             }
             b.ri[l] = p_.radius[i];
             b.rj[l] = p_.radius[j];
+            put_histories(hist_[k0 + l], b, l);
         }
-        LawHistories none{};
-        pair_kernel<Model, W>(pp_[0], Model::range(pp_[0]), dt_, none, no_added_, b);
+        pair_kernel<Model, W>(pp_[0], Model::range(pp_[0]), dt_, no_added_, b);
         for (int l = 0; l < W; ++l) {
             const std::size_t k = k0 + l;
             Slot& s = out[l];
@@ -507,6 +503,7 @@ private:
             }
             const bool onset = !reach_[k];
             reach_[k] = 1;
+            take_histories(hist_[k], b, l);
             s.impact_speed = onset ? b.s_dot[l] : 0.0;
             s.active = b.active >> l & 1u;
             if (!s.active) continue;
@@ -523,7 +520,7 @@ private:
     void vector_pairs(Gather& gather) {
         const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair_i_.size()), full = m - m % W;
         if (threads() == 1) {
-            PairBlock<W> b;
+            PairBlockFor<Model, W> b;
             Slot s[W];
             for (std::ptrdiff_t k0 = 0; k0 < full; k0 += W) {
                 vector_block<W>(static_cast<std::size_t>(k0), b, s);
@@ -539,7 +536,7 @@ private:
         slot_.resize(pair_i_.size());
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t k0 = 0; k0 < full; k0 += W) {
-            PairBlock<W> b;
+            PairBlockFor<Model, W> b;
             vector_block<W>(static_cast<std::size_t>(k0), b, &slot_[k0]);
         }
         for (std::ptrdiff_t k = full; k < m; ++k) pair_contact<false>(static_cast<std::size_t>(k), slot_[k]);
@@ -657,7 +654,8 @@ private:
         }
         double worst = 0, impact = 0;
         contacts_ = 0;
-        auto gather = [&](std::ptrdiff_t k, const Slot& s) {  // fixed pair order: the sums are deterministic
+        // fixed pair order: the sums are deterministic (always inlined: GCC otherwise calls it once it has two callers)
+        auto gather = [&](std::ptrdiff_t k, const Slot& s) __attribute__((always_inline)) {
             impact = std::max(impact, s.impact_speed);
             if (!s.active) return;
             ++contacts_;

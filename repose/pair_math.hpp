@@ -8,9 +8,10 @@
 namespace soildem {
 
 /// The contact kinematics of spheres i and j (radii ri, rj) from d = x_j - x_i, its squared length, the
-/// velocity difference dv = v_i - v_j and the angular velocities.
-template <class T>
-inline KinematicsT<T> pair_kinematics(const vec_t<T>& d, const T& dist2, const T& ri, const T& rj, const vec_t<T>& dv,
+/// velocity difference dv = v_i - v_j (for one pair, Eigen's unevaluated v_i - v_j: no copy) and the angular
+/// velocities.
+template <class T, class DV>
+inline KinematicsT<T> pair_kinematics(const vec_t<T>& d, const T& dist2, const T& ri, const T& rj, const DV& dv,
                                       const vec_t<T>& wi, const vec_t<T>& wj, double dt) {
     const T dist = sqrt(dist2);
     KinematicsT<T> kin;
@@ -25,23 +26,16 @@ inline KinematicsT<T> pair_kinematics(const vec_t<T>& d, const T& dist2, const T
     return kin;
 }
 
-/// What a contact's force puts on the pair: the force on i (j gets its opposite), the torques on i and j, and
-/// the overlap over the smaller radius.
+/// What a contact's force puts on the pair, written to the caller's fields: the force on i (j gets its opposite),
+/// the torques on i and j, and the overlap over the smaller radius.
 template <class T>
-struct PairLoadT {
-    vec_t<T> force, torque_i, torque_j;
-    T overlap_ratio;
-};
-
-template <class T>
-inline PairLoadT<T> pair_load(const KinematicsT<T>& kin, const ContactForceT<T>& c, const T& ri, const T& rj) {
-    PairLoadT<T> o;
-    o.force = -c.normal * kin.n + c.tangential;
+inline void pair_load(const KinematicsT<T>& kin, const ContactForceT<T>& c, const T& ri, const T& rj, vec_t<T>& force,
+                      vec_t<T>& torque_i, vec_t<T>& torque_j, T& overlap_ratio) {
+    force = -c.normal * kin.n + c.tangential;
     const vec_t<T> lever_t = kin.n.cross(c.tangential);
-    o.torque_i = ri * lever_t + c.rolling_moment;
-    o.torque_j = rj * lever_t - c.rolling_moment;
-    o.overlap_ratio = kin.s / smin(ri, rj);
-    return o;
+    torque_i = ri * lever_t + c.rolling_moment;
+    torque_j = rj * lever_t - c.rolling_moment;
+    overlap_ratio = kin.s / smin(ri, rj);
 }
 
 }  // namespace soildem

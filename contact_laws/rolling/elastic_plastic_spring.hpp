@@ -30,26 +30,36 @@ struct ElasticPlasticRolling {
         double inertia = 0;  ///< I_r [kg m^2]
         double damping_ratio = 1;
     };
-    struct History {
-        Vec3 moment = Vec3::Zero();
+    template <class T>
+    struct HistoryT {
+        vec_t<T> moment = vec_t<T>::Zero();
+        auto fields() { return std::tie(moment); }
     };
+    using History = HistoryT<double>;
     static Params make(const PairMaterial&, const PairGeometry& g, const InteractionSpec& spec) {
         return {spec.rolling_friction, g.rolling_radius, g.inertia_rolling, spec.rolling_damping_ratio};
     }
-    static Vec3 moment(const Params& p, History& h, const Kinematics& k, const NormalLoad& load) {
-        const double kr = 2.25 * load.stiffness * p.mu * p.mu * p.radius * p.radius;
-        const double limit = p.mu * load.cap * p.radius;
+    static constexpr bool vector_ready = true;  ///< moment() is written in lanes.hpp's vocabulary
+    template <class T>
+    static vec_t<T> moment(const Params& p, HistoryT<T>& h, const KinematicsT<T>& k, const NormalLoadT<T>& load) {
+        using V = vec_t<T>;
+        const T kr = 2.25 * load.stiffness * p.mu * p.mu * p.radius * p.radius;
+        const T limit = p.mu * load.cap * p.radius;
         rotate_onto_plane(h.moment, k.n);
         h.moment -= kr * k.dt * k.w_roll;
-        const double size2 = h.moment.squaredNorm();
-        if (size2 >= limit * limit) {
-            if (size2 > 0) h.moment *= limit / std::sqrt(size2);
+        const T size2 = h.moment.squaredNorm();
+        // the spring beyond its limit: scaled back onto it (a zero limit leaves a zero spring), and returned undamped
+        const auto full = size2 >= limit * limit;
+        const auto at_limit = [&] { return pick(size2 > 0, [&] { return V(h.moment * (limit / sqrt(size2))); }, [&] { return h.moment; }); };
+        if (all(full)) {
+            h.moment = at_limit();
             return h.moment;
         }
-        Vec3 m = h.moment - p.damping_ratio * 2 * std::sqrt(p.inertia * kr) * k.w_roll;
-        const double total2 = m.squaredNorm();
-        if (total2 > limit * limit) m *= limit / std::sqrt(total2);
-        return m;
+        V m = h.moment - p.damping_ratio * 2 * sqrt(p.inertia * kr) * k.w_roll;
+        const T total2 = m.squaredNorm();
+        m = pick(total2 > limit * limit, [&] { return V(m * (limit / sqrt(total2))); }, [&] { return m; });
+        h.moment = pick(full, at_limit, [&] { return h.moment; });  // (one contact: not full here, h.moment stays)
+        return pick(full, [&] { return h.moment; }, [&] { return m; });
     }
     /// The spring's stored energy at the state `h` this law left [J].
     static double stored(const Params& p, const History& h, const NormalLoad& load) {

@@ -29,24 +29,31 @@ struct LinearSpringCoulomb {
         double ratio = 1;     ///< r_K
         double mu_static = 0, mu_dynamic = 0;
     };
-    struct History {
-        Vec3 force = Vec3::Zero();
-        double stiffness = 0;  ///< K_t at the previous step [N/m]
-        bool sliding = false;
+    template <class T>
+    struct HistoryT {
+        vec_t<T> force = vec_t<T>::Zero();
+        T stiffness = 0;  ///< K_t at the previous step [N/m]
+        mask_t<T> sliding = mask_t<T>(false);
+        auto fields() { return std::tie(force, stiffness, sliding); }
     };
+    using History = HistoryT<double>;
     static Params make(const PairMaterial&, const PairGeometry&, const InteractionSpec& spec) {
         return {spec.tangential_stiffness_ratio, spec.friction_static, spec.friction_dynamic};
     }
-    static Vec3 force(const Params& p, History& h, const Kinematics& k, const NormalLoad& load) {
-        const double kt = p.ratio * load.stiffness;
+    static constexpr bool vector_ready = true;  ///< force() is written in lanes.hpp's vocabulary
+    template <class T>
+    static vec_t<T> force(const Params& p, HistoryT<T>& h, const KinematicsT<T>& k, const NormalLoadT<T>& load) {
+        using V = vec_t<T>;
+        const T kt = p.ratio * load.stiffness;
         rotate_onto_plane(h.force, k.n);
-        if (kt < h.stiffness) h.force *= kt / h.stiffness;  // unloading: keep the spring's displacement
+        // unloading: keep the spring's displacement
+        h.force = pick(kt < h.stiffness, [&] { return V(h.force * (kt / h.stiffness)); }, [&] { return h.force; });
         h.stiffness = kt;
-        Vec3 trial = h.force - kt * k.dt * k.v_t;
-        const double cap = (h.sliding ? p.mu_dynamic : p.mu_static) * load.cap;
-        const double size2 = trial.squaredNorm();
+        V trial = h.force - kt * k.dt * k.v_t;
+        const T cap = select(h.sliding, T(p.mu_dynamic), T(p.mu_static)) * load.cap;
+        const T size2 = trial.squaredNorm();
         h.sliding = size2 > cap * cap;
-        if (h.sliding) trial *= p.mu_dynamic * load.cap / std::sqrt(size2);
+        trial = pick(h.sliding, [&] { return V(trial * (p.mu_dynamic * load.cap / sqrt(size2))); }, [&] { return trial; });
         h.force = trial;
         return trial;
     }

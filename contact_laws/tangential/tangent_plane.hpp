@@ -7,17 +7,25 @@
 
 namespace soildem {
 
-inline void rotate_onto_plane(Vec3& v, const Vec3& n) {
-    const double out = v.dot(n);
-    if (out == 0) return;
-    const double before = v.squaredNorm();
-    v -= out * n;
-    const double after = before - out * out;
-    if (after <= 0) return;
+/// V: a Vec3 (one contact) or a pack's V3P (one per lane; lanes.hpp): the same operations in the same order.
+template <class V>
+inline void rotate_onto_plane(V& v, const V& n) {
+    using T = decltype(v.dot(n));
+    const T out = v.dot(n);
+    const auto keep = out == 0;
+    if (all(keep)) return;
+    const T before = v.squaredNorm();
+    const T after = before - out * out;
+    const auto flat = after <= 0;
     // |v| restored: sqrt(before/after) = sqrt(1 + q), q = out^2/after; the frame turns by ~w dt per step, so
     // q is tiny and 1 + q/2 - q^2/8 is exact to rounding for q < 1e-4 (no sqrt, no division in the common case)
-    const double q = out * out / after;
-    v *= q < 1e-4 ? 1 + q * (0.5 - 0.125 * q) : std::sqrt(1 + q);
+    if (all(flat | keep)) {  // one contact: flat (nothing to restore)
+        v = select(keep, v, V(v - out * n));
+        return;
+    }
+    const T q = out * out / after;
+    const T scale = pick(q < 1e-4, [&] { return T(1 + q * (0.5 - 0.125 * q)); }, [&] { return T(sqrt(1 + q)); });
+    v = select(keep, v, V((v - out * n) * select(flat, T(1), scale)));
 }
 
 }  // namespace soildem

@@ -6,9 +6,9 @@
 #include "vector_models.hpp"
 
 namespace soildem {
-#define SOILDEM_KERNEL(N, T, C, R)                                                                               \
+#define SOILDEM_KERNEL(N, T, C, R)                                                                   \
     template void pair_kernel<Combination<N, T, C, R>, 4>(const Combination<N, T, C, R>::Params&, double, double, \
-                                                          Combination<N, T, C, R>::LawHistories&,                 \
-                                                          AddedCohesion::History&, PairBlock<4>&);
+                                                          AddedCohesion::History&,                              \
+                                                          PairBlockFor<Combination<N, T, C, R>, 4>&);
 SOILDEM_VECTOR_MODELS(SOILDEM_KERNEL)
 }  // namespace soildem

@@ -8,9 +8,49 @@
 
 namespace soildem {
 
+/// The block's history rows as packs (a row per double; a flag row holds 0 or 1), and back.
+template <class Histories, int W, int N>
+inline void load_histories(Histories& h, const PairBlock<W, N>& b) {
+    using P = simd::Pack<W>;
+    int row = 0;
+    std::apply([&](auto&... law) {
+        (for_each_field(law, [&](auto& x) {
+             using X = std::remove_cvref_t<decltype(x)>;
+             if constexpr (std::is_same_v<X, simd::V3P<W>>) {
+                 x = {P::load(b.history[row]), P::load(b.history[row + 1]), P::load(b.history[row + 2])};
+                 row += 3;
+             } else if constexpr (std::is_same_v<X, simd::Mask<W>>) {
+                 x = P::load(b.history[row++]) != P(0.0);
+             } else {
+                 x = P::load(b.history[row++]);
+             }
+         }), ...);
+    }, h.laws());
+}
+template <class Histories, int W, int N>
+inline void store_histories(Histories& h, PairBlock<W, N>& b) {
+    using P = simd::Pack<W>;
+    int row = 0;
+    std::apply([&](auto&... law) {
+        (for_each_field(law, [&](auto& x) {
+             using X = std::remove_cvref_t<decltype(x)>;
+             if constexpr (std::is_same_v<X, simd::V3P<W>>) {
+                 x.x.store(b.history[row]);
+                 x.y.store(b.history[row + 1]);
+                 x.z.store(b.history[row + 2]);
+                 row += 3;
+             } else if constexpr (std::is_same_v<X, simd::Mask<W>>) {
+                 select(x, P(1.0), P(0.0)).store(b.history[row++]);
+             } else {
+                 x.store(b.history[row++]);
+             }
+         }), ...);
+    }, h.laws());
+}
+
 template <class Model, int W>
-[[gnu::flatten]] void pair_kernel(const typename Model::Params& p, double range, double dt,
-                                  typename Model::LawHistories& h, AddedCohesion::History& added, PairBlock<W>& b) {
+[[gnu::flatten]] void pair_kernel(const typename Model::Params& p, double range, double dt, AddedCohesion::History& added,
+                                  PairBlockFor<Model, W>& b) {
     using P = simd::Pack<W>;
     using V = simd::V3P<W>;
     const auto load3 = [](const double (&a)[3][W]) { return V{P::load(a[0]), P::load(a[1]), P::load(a[2])}; };
@@ -28,17 +68,22 @@ template <class Model, int W>
     b.active = 0;
     if (none(in)) return;
     const KinematicsT<P> kin = pair_kinematics<P>(d, dist2, ri, rj, load3(b.dv), load3(b.wi), load3(b.wj), dt);
+    typename Model::template LawHistoriesT<P> h;
+    load_histories(h, b);
     const ContactForceT<P> c = Model::template force<false>(p, h, added, kin);
+    store_histories(h, b);
     b.active = (in & c.active).bits();
     if (b.active == 0) {
         kin.s_dot.store(b.s_dot);
         return;
     }
-    const PairLoadT<P> o = pair_load<P>(kin, c, ri, rj);
-    store3(o.force, b.force);
-    store3(o.torque_i, b.torque_i);
-    store3(o.torque_j, b.torque_j);
-    o.overlap_ratio.store(b.overlap_ratio);
+    V force, torque_i, torque_j;
+    P overlap_ratio;
+    pair_load<P>(kin, c, ri, rj, force, torque_i, torque_j, overlap_ratio);
+    store3(force, b.force);
+    store3(torque_i, b.torque_i);
+    store3(torque_j, b.torque_j);
+    overlap_ratio.store(b.overlap_ratio);
     kin.s_dot.store(b.s_dot);
 }
 

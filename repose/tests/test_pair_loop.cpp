@@ -35,10 +35,17 @@ std::vector<PairLoop> vector_loops() {
     return v;
 }
 
-/// The reduced case for `model`, with cohesion reaching across a 0.2 mm gap (pairs that pull without touching).
-ReposeConfig case_for(const std::string& model) {
+/// The reduced case for `model` ("+C": with rolling C), with cohesion reaching across a 0.2 mm gap (pairs that
+/// pull without touching).
+ReposeConfig case_for(std::string model) {
     ReposeConfig c = test::reduced_case();
+    const bool rolling = model.ends_with("+C");
+    if (rolling) model.resize(model.size() - 2);
     c.model = parse_combination(model);
+    if (rolling) c.model.rolling = law_id<ElasticPlasticRolling>;
+    c.particle_particle.rolling_friction = 0.2;
+    c.particle_base.rolling_friction = 0.2;
+    c.particle_cylinder.rolling_friction = 0.2;
     c.particle_particle.force_fraction = 0.5;
     c.particle_particle.stiffness_fraction = 0.05;
     c.particle_particle.adhesive_distance = 0.2e-3;
@@ -83,11 +90,24 @@ void check_identical(const ReposeResult& scalar, const ReposeResult& vector, con
 constexpr double kR = 2.5e-3, kRho = 2650;
 const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
 
-template <int W>
-PairBlock<W> random_block(std::mt19937_64& g) {
+/// A random history for each law: vectors of magnitude 1e-9 to 1e-3 (N or N m: below and beyond the limits),
+/// stiffnesses 0-400 N/m (below and above the current one), flags either way.
+template <class Histories>
+void randomise(Histories& h, std::mt19937_64& g) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    for_each_history_field(h, [&](auto& x, int) {
+        using X = std::remove_cvref_t<decltype(x)>;
+        if constexpr (std::is_same_v<X, Vec3>) x = Vec3(u(g), u(g), u(g)) * std::pow(10.0, -6 + 3 * u(g));
+        else if constexpr (std::is_same_v<X, bool>) x = u(g) > 0;
+        else x = 200 * (1 + u(g));
+    });
+}
+
+template <class Model, int W>
+PairBlockFor<Model, W> random_block(std::mt19937_64& g) {
     std::uniform_real_distribution<double> u(-1, 1);
     std::uniform_int_distribution<int> kind(0, 7);
-    PairBlock<W> b{};
+    PairBlockFor<Model, W> b{};
     for (int l = 0; l < W; ++l) {
         Vec3 d(u(g), u(g), u(g));
         const int k = kind(g);
@@ -108,6 +128,9 @@ PairBlock<W> random_block(std::mt19937_64& g) {
         }
         b.ri[l] = kR;
         b.rj[l] = kR;
+        typename Model::LawHistories h{};
+        if (k != 5) randomise(h, g);  // and some fresh contacts
+        put_histories(h, b, l);
     }
     return b;
 }
@@ -124,11 +147,10 @@ long compare_kernel(const InteractionSpec& spec, int blocks, long& mismatches) {
     std::mt19937_64 g(7);
     long active = 0;
     for (int n = 0; n < blocks; ++n) {
-        PairBlock<W> b = random_block<W>(g);
-        const PairBlock<W> in = b;
-        typename Model::LawHistories h{};
+        PairBlockFor<Model, W> b = random_block<Model, W>(g);
+        const PairBlockFor<Model, W> in = b;
         AddedCohesion::History added{};
-        pair_kernel<Model, W>(p, range, dt, h, added, b);
+        pair_kernel<Model, W>(p, range, dt, added, b);
         for (int l = 0; l < W; ++l) {
             const Vec3 d(in.d[0][l], in.d[1][l], in.d[2][l]), dv(in.dv[0][l], in.dv[1][l], in.dv[2][l]);
             const Vec3 wi(in.wi[0][l], in.wi[1][l], in.wi[2][l]), wj(in.wj[0][l], in.wj[1][l], in.wj[2][l]);
@@ -138,17 +160,23 @@ long compare_kernel(const InteractionSpec& spec, int blocks, long& mismatches) {
             if (!within) continue;
             const Kinematics kin = pair_kinematics<double>(d, dist2, kR, kR, dv, wi, wj, dt);
             typename Model::LawHistories hs{};
+            take_histories(hs, in, l);
             AddedCohesion::History as{};
             const ContactForce c = Model::force(p, hs, as, kin);
+            PairBlockFor<Model, W> left{};  // the history the scalar law left, staged as the kernel left its own
+            put_histories(hs, left, l);
+            for (int r = 0; r < history_lane_doubles<Model>(); ++r) mismatches += !same(left.history[r][l], b.history[r][l]);
             mismatches += !same(kin.s_dot, b.s_dot[l]);
             mismatches += c.active != bool(b.active >> l & 1u);
             if (!c.active) continue;
             ++active;
-            const PairLoadT<double> o = pair_load<double>(kin, c, kR, kR);
+            Vec3 force, torque_i, torque_j;
+            double ratio;
+            pair_load<double>(kin, c, kR, kR, force, torque_i, torque_j, ratio);
             for (int k = 0; k < 3; ++k)
-                mismatches += !same(o.force[k], b.force[k][l]) + !same(o.torque_i[k], b.torque_i[k][l]) +
-                              !same(o.torque_j[k], b.torque_j[k][l]);
-            mismatches += !same(o.overlap_ratio, b.overlap_ratio[l]);
+                mismatches += !same(force[k], b.force[k][l]) + !same(torque_i[k], b.torque_i[k][l]) +
+                              !same(torque_j[k], b.torque_j[k][l]);
+            mismatches += !same(ratio, b.overlap_ratio[l]);
         }
     }
     return active;
@@ -176,7 +204,12 @@ BOOST_AUTO_TEST_CASE(the_kernels_compute_each_lane_as_the_scalar_loop_does) {
     spec.stiffness_fraction = 0.05;
     spec.force_fraction = 0.5;
     spec.adhesive_distance = 0.2e-3;
+    spec.rolling_friction = 0.2;
     check_kernels<Combination<HertzSpringDashpot, CoulombLimit, LinearCohesion, NoRolling>>(spec, "HSD-coulomb-linear");
+    check_kernels<Combination<HertzSpringDashpot, LinearSpringCoulomb, LinearCohesion, ElasticPlasticRolling>>(
+        spec, "HSD-linear-linear + C");
+    check_kernels<Combination<LinearSpringDashpot, LinearSpringCoulomb, ConstantCohesion, NoRolling>>(spec, "LSD-linear-constant");
+    check_kernels<Combination<HertzSpringDashpot, CoulombLimit, NoCohesion, ElasticPlasticRolling>>(spec, "HSD-coulomb-none + C");
     check_kernels<Combination<HertzSpringDashpot, CoulombLimit, ConstantCohesion, NoRolling>>(spec, "HSD-coulomb-constant");
     check_kernels<Combination<LinearSpringDashpot, CoulombLimit, NoCohesion, NoRolling>>(spec, "LSD-coulomb-none");
     spec.lsd_clip_tension = true;
@@ -187,14 +220,17 @@ BOOST_AUTO_TEST_CASE(the_kernels_compute_each_lane_as_the_scalar_loop_does) {
 
 BOOST_AUTO_TEST_CASE(every_vector_ready_model_matches_the_scalar_loop_bit_for_bit) {
     const std::vector<PairLoop> loops = vector_loops();
-    for (const char* model : {"LSD-coulomb-none", "LSD-coulomb-constant", "LSD-coulomb-linear", "HSD-coulomb-none",
-                              "HSD-coulomb-constant", "HSD-coulomb-linear"}) {
+    for (const char* normal : {"LSD", "HSD"})
+    for (const char* tangential : {"coulomb", "linear"})
+    for (const char* cohesion : {"none", "constant", "linear"})
+    for (const char* rolling : {"", "+C"}) {
+        const std::string model = std::string(normal) + "-" + tangential + "-" + cohesion + rolling;
         const ReposeConfig c = case_for(model);
         const ReposeResult scalar = run_with(PairLoop::scalar, c);
         for (PairLoop loop : loops) {
             const ReposeResult vector = run_with(loop, c);
             BOOST_TEST(vector.pair_loop == pair_loop_name(loop));
-            check_identical(scalar, vector, std::string(model) + " on " + pair_loop_name(loop));
+            check_identical(scalar, vector, model + " on " + pair_loop_name(loop));
         }
     }
 }
@@ -207,7 +243,7 @@ BOOST_AUTO_TEST_CASE(the_linear_spring_clipped_in_tension_matches_too) {
 }
 
 BOOST_AUTO_TEST_CASE(two_threads_on_the_vector_loop_match_one_thread_scalar) {
-    ReposeConfig c = case_for("HSD-coulomb-linear");
+    ReposeConfig c = case_for("HSD-linear-linear+C");
     const ReposeResult scalar = run_with(PairLoop::scalar, c);
     c.numerics.threads = 2;
     for (PairLoop loop : vector_loops()) {

@@ -4,7 +4,8 @@
 # after its fill, timed for 1000 and for 3000 benchmark steps; the difference is 2000 steps of the packing at
 # rest, divided by steps and neighbour pairs. Includes the per-particle work (integration, walls, list checks).
 # Usage: scripts/bench/callgrind_pair_cost.sh [path/to/soildem] [combination] [rolling]
-#        (default build/soildem HSD-mindlin-linear C)
+#        (default build/soildem HSD-mindlin-linear C). SOILDEM_PAIR_LOOP=scalar|avx2 chooses the pair loop (valgrind
+#        hides AVX-512 from the program, so the default under callgrind is avx2 where the model has a kernel).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 soildem="${1:-$root/build/soildem}"
@@ -29,6 +30,7 @@ python3 - "$tmp/r3000.json" "${ir[1000]}" "${ir[3000]}" "$combo" "$rolling" <<'P
 import json, sys
 r = json.load(open(sys.argv[1]))
 d = int(sys.argv[3]) - int(sys.argv[2])
-print("%s + rolling %s: %d particles, %d neighbour pairs; %d instructions per step, %.0f per pair-step"
-      % (sys.argv[4], sys.argv[5], r["particles_inserted"], r["neighbour_pairs"], d / 2000, d / 2000 / r["neighbour_pairs"]))
+print("%s + rolling %s, pair loop %s: %d particles, %d neighbour pairs; %d instructions per step, %.0f per pair-step"
+      % (sys.argv[4], sys.argv[5], r.get("pair_loop", "scalar"), r["particles_inserted"], r["neighbour_pairs"], d / 2000,
+         d / 2000 / r["neighbour_pairs"]))
 PY
