@@ -11,4 +11,8 @@ inline bool is_timing_field(std::string_view key) {
     return key.ends_with("wall_time_s") || key.ends_with("particle_steps_per_s") || key == "threads";
 }
 
+/// How the run was computed, not what it computed: the build (repose/build_info.hpp) and the pair loop it used
+/// (bit-identical by construction: scalar, avx2 or avx512; a run with the energy ledger always takes the scalar loop).
+inline bool is_provenance_field(std::string_view key) { return key == "build" || key == "pair_loop"; }
+
 }  // namespace soildem

@@ -102,7 +102,7 @@ struct Pack<8> {
 #endif
 
 template <int W>
-SOILDEM_LANE Mask<W> select(Mask<W> m, Mask<W> a, Mask<W> b) { return (m & a) | (!m & b); }
+SOILDEM_LANE Mask<W> select(Mask<W> m, Mask<W> a, Mask<W> b) { return (m & a) | ((!m) & b); }
 /// Both sides computed, each lane's kept (lanes.hpp's pick is lazy only for one contact).
 template <int W, class A, class B>
 SOILDEM_LANE auto pick(Mask<W> m, A&& a, B&& b) -> decltype(a()) {

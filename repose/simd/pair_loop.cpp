@@ -60,9 +60,10 @@ bool pair_loop_supported(PairLoop loop) {
     switch (loop) {
         case PairLoop::scalar: return true;
 #if defined(__x86_64__) && defined(SOILDEM_VECTOR_KERNELS)
-        // libgcc's check includes the OS's support for the wider registers (XCR0)
-        case PairLoop::avx2: return __builtin_cpu_supports("avx2");
-        case PairLoop::avx512: return __builtin_cpu_supports("avx512f");
+        // libgcc's check includes the OS's support for the wider registers (XCR0); init: safe even if first
+        // called during static initialisation
+        case PairLoop::avx2: return __builtin_cpu_init(), __builtin_cpu_supports("avx2");
+        case PairLoop::avx512: return __builtin_cpu_init(), __builtin_cpu_supports("avx512f");
 #endif
         default: return false;
     }

@@ -199,8 +199,8 @@ BOOST_AUTO_TEST_CASE(a_reduced_run_with_the_ledger_is_the_run_without_it_plus_it
     c.numerics.energy_ledger = true;
     const ReposeResult r = run_repose(c);
     const nlohmann::json on = result_json(r);
-    for (const auto& [key, value] : off.items())
-        if (!is_timing_field(key)) BOOST_TEST(on.at(key) == value, key);
+    for (const auto& [key, value] : off.items())  // (the ledger's run takes the scalar pair loop: all else equal)
+        if (!is_timing_field(key) && !is_provenance_field(key)) BOOST_TEST(on.at(key) == value, key);
     BOOST_TEST(!off.contains("energy_balance_error"));
     BOOST_REQUIRE(on.contains("energy_balance_error"));
     BOOST_TEST_MESSAGE(std::setprecision(9) << "balance error " << on["energy_balance_error"] << ", gravity " << on["energy_gravity_work_J"]

@@ -33,13 +33,19 @@ median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2
 rss_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.0f", $2/1024}' "$1"; }
 
 # ---- soildem: label|combo and flags ----------------------------------------------------------------------
-# the reference (first) case's packing and dt feed the peers
+# the reference (first) case's packing and dt feed the peers. A label ending in @scalar or @avx2 runs that pair
+# loop (SOILDEM_PAIR_LOOP); without, the process's choice (the widest this CPU has, for a model with a kernel)
 cases=(
     "HSD-mindlin-linear+C|--combo HSD-mindlin-linear --rolling C --rolling-friction 0.1"
     "HSD-mindlin-none+C|--combo HSD-mindlin-none --rolling C --rolling-friction 0.1"
     "HSD-mindlin-none+A|--combo HSD-mindlin-none --rolling A --rolling-friction 0.1"
     "HSD-coulomb-linear|--combo HSD-coulomb-linear"
+    "HSD-coulomb-linear@avx2|--combo HSD-coulomb-linear"
+    "HSD-coulomb-linear@scalar|--combo HSD-coulomb-linear"
     "LSD-coulomb-linear|--combo LSD-coulomb-linear"
+    "LSD-coulomb-linear@scalar|--combo LSD-coulomb-linear"
+    "HSD-linear-linear+C|--combo HSD-linear-linear --rolling C --rolling-friction 0.1"
+    "HSD-linear-linear+C@scalar|--combo HSD-linear-linear --rolling C --rolling-friction 0.1"
     "HSD-mindlin-JKR|--combo HSD-mindlin-JKR"
     "HSD-mindlin-JKR+C|--combo HSD-mindlin-JKR --rolling C --rolling-friction 0.1"
 )
@@ -51,16 +57,17 @@ cpu_s() { awk -F': ' '/User time|System time/ {t += $2} END {printf "%.3f", t}' 
 # the fill is deterministic, so it costs the same CPU in every run of a case)
 soildem_run() {
     local label="$1" flags="$2" threads="$3" rep="$4" n="${5:-$steps}"
-    local tag="${label//+/_}.t$threads.r$rep.s$n" l0 out="$raw/soildem.tsv"
+    local tag="${label//+/_}.t$threads.r$rep.s$n" l0 out="$raw/soildem.tsv" loop=""
+    [[ "$label" == *@* ]] && loop="${label##*@}"
     [ "$n" = "$steps" ] || out="$raw/soildem_fill.tsv"
     l0=$(load)
     # shellcheck disable=SC2086
-    /usr/bin/time -v -o "$work/$tag.time" "$bin" repose $flags --threads "$threads" --benchmark-steps "$n" \
+    SOILDEM_PAIR_LOOP="$loop" /usr/bin/time -v -o "$work/$tag.time" "$bin" repose $flags --threads "$threads" --benchmark-steps "$n" \
         --dump-fill "$work/$tag.fill" --json --quiet > "$work/soildem.$tag.json"
     [ "$n" = "$steps" ] && cp "$work/soildem.$tag.json" "$raw/soildem.$tag.json"
     jq -r --arg lab "$label" --arg t "$threads" --arg l0 "$l0" --arg l1 "$(load)" --arg rss "$(rss_mb "$work/$tag.time")" \
         --arg cpu "$(cpu_s "$work/$tag.time")" --arg rep "$rep" \
-        '[$lab, $t, .particles_inserted, .dt_s, .benchmark_wall_time_s, .benchmark_particle_steps_per_s, $rss, $l0, $l1, $cpu, $rep] | @tsv' \
+        '[$lab, $t, .particles_inserted, .dt_s, .benchmark_wall_time_s, .benchmark_particle_steps_per_s, $rss, $l0, $l1, $cpu, $rep, (.pair_loop // "scalar")] | @tsv' \
         "$work/soildem.$tag.json" >> "$out"
     tail -1 "$out" >&2
 }
@@ -162,7 +169,7 @@ ratio() { python3 -c "print(f'{$1/$2:.2f}')"; }
     echo "- CPU: particles x steps / (process CPU time - CPU time of the same run with 1 step), median of $reps:"
     echo "  less sensitive to the shared machine's load (all runs in results/peer/*.tsv)."
     echo
-    echo "| code / model | particles | wall: median p-steps/s | wall: min - max | / LAMMPS | / LIGGGHTS epsd2 | / LIGGGHTS cdt | CPU: median p-steps/s | CPU / LAMMPS | CPU / LIGGGHTS epsd2 | CPU / LIGGGHTS cdt | peak RSS [MB] |"
+    echo "| code / model (pair loop) | particles | wall: median p-steps/s | wall: min - max | / LAMMPS | / LIGGGHTS epsd2 | / LIGGGHTS cdt | CPU: median p-steps/s | CPU / LAMMPS | CPU / LIGGGHTS epsd2 | CPU / LIGGGHTS cdt | peak RSS [MB] |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
     for c in "${cases[@]}"; do
         l="${c%%|*}"
@@ -171,7 +178,8 @@ ratio() { python3 -c "print(f'{$1/$2:.2f}')"; }
         n=$(awk -F'\t' -v l="$l" '$1 == l && $2 == 1 {print $3; exit}' "$raw/soildem.tsv")
         rss=$(awk -F'\t' -v l="$l" '$1 == l && $2 == 1 {print $7}' "$raw/soildem.tsv" | median)
         mc=$(cpu_s_rate "$l")
-        echo "| soildem $l | $n | $(fmt "$m") | $range | $(ratio "$m" "$lammps") | $(ratio "$m" "$liggghts") | $(ratio "$m" "$liggghts_cdt") | $(fmt "$mc") | $(ratio "$mc" "$lammps_c") | $(ratio "$mc" "$liggghts_c") | $(ratio "$mc" "$liggghts_cdt_c") | $rss |"
+        used=$(awk -F'\t' -v l="$l" '$1 == l && $2 == 1 {print $12; exit}' "$raw/soildem.tsv")
+        echo "| soildem ${l%@*} ($used) | $n | $(fmt "$m") | $range | $(ratio "$m" "$lammps") | $(ratio "$m" "$liggghts") | $(ratio "$m" "$liggghts_cdt") | $(fmt "$mc") | $(ratio "$mc" "$lammps_c") | $(ratio "$mc" "$liggghts_c") | $(ratio "$mc" "$liggghts_cdt_c") | $rss |"
     done
     for code in "${peers[@]}"; do
         m=$(med_p "$code")

@@ -23,7 +23,7 @@ namespace {
 bool same_physics(const nlohmann::json& a, const nlohmann::json& b) {
     const nlohmann::json ra = a.value("results", nlohmann::json::object()), rb = b.value("results", nlohmann::json::object());
     for (const auto& [key, value] : ra.items()) {
-        if (is_timing_field(key) || key == "build" || key == "collapsed") continue;
+        if (is_timing_field(key) || is_provenance_field(key) || key == "collapsed") continue;
         if (rb.contains(key) && rb[key] != value) return false;
     }
     return true;
