@@ -75,14 +75,19 @@ inline void for_each_field(H& a, H& b, F&& f) {
         }(std::make_index_sequence<std::tuple_size_v<decltype(ta)>>{});
     }
 }
-/// How many doubles a history's fields take in one lane (a vector 3, a number or a flag 1).
+/// How many doubles one lane of a field takes: a vector 3 (a pack's V3P says so beside it), a number or a flag 1.
+template <class X>
+inline constexpr int field_rows = 1;
+template <>
+inline constexpr int field_rows<Eigen::Vector3d> = 3;
+/// How many doubles a history's fields take in one lane.
 template <class H>
 constexpr int history_doubles() {
     int n = 0;
     if constexpr (requires(H& h) { h.fields(); }) {
         using Fields = decltype(std::declval<H&>().fields());
         [&]<std::size_t... I>(std::index_sequence<I...>) {
-            ((n += std::is_same_v<std::remove_cvref_t<std::tuple_element_t<I, Fields>>, Eigen::Vector3d> ? 3 : 1), ...);
+            ((n += field_rows<std::remove_cvref_t<std::tuple_element_t<I, Fields>>>), ...);
         }(std::make_index_sequence<std::tuple_size_v<Fields>>{});
     }
     return n;

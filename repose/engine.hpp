@@ -415,6 +415,22 @@ private:
         char active;
     };
 
+    /// Pair k is beyond reach: its histories are reset if it was within reach at the last step, and it exerts nothing.
+    void leave_reach(std::size_t k, Slot& out) {
+        if (reach_[k]) {
+            for_pair_stores([&](auto& store) { store[k] = {}; });
+            reach_[k] = 0;
+        }
+        out.active = 0;
+        out.impact_speed = 0;
+    }
+    /// Pair k is within reach; true at the step it came within (its impact speed is recorded then).
+    bool enter_reach(std::size_t k) {
+        const bool onset = !reach_[k];
+        reach_[k] = 1;
+        return onset;
+    }
+
     // `flatten`: inline the whole law and Eigen's small-vector algebra into the loop body; GCC otherwise
     // stops inlining in the files that compile many models at once, which halves the speed.
     /// One pair's contact, written to its slot (pure with respect to everything but the pair's history); with
@@ -434,16 +450,10 @@ private:
                 records_[k].active = false;
                 records_[k].jump = reach_[k] ? -Model::held_energy(prm, hist_[k]) : 0.0;
             }
-            if (reach_[k]) {
-                for_pair_stores([&](auto& store) { store[k] = {}; });
-                reach_[k] = 0;
-            }
-            out.active = 0;
-            out.impact_speed = 0;
+            leave_reach(k, out);
             return;
         }
-        const bool onset = !reach_[k];
-        reach_[k] = 1;
+        const bool onset = enter_reach(k);
         const Kinematics kin = pair_kinematics<double>(d, dist2, ri, rj, p_.v[i] - p_.v[j], p_.w[i], p_.w[j], dt_);
         out.impact_speed = onset ? kin.s_dot : 0.0;
         const ContactForce c = [&] {  // off: the force alone, as it always was
@@ -474,7 +484,7 @@ private:
     /// in every bit. The kernel does the arithmetic (the laws' histories staged into the block and back); the reach,
     /// the onset and the reset of a history are kept here, per pair, as pair_contact keeps them.
     template <int W>
-    void vector_block(std::size_t k0, PairBlockFor<Model, W>& b, Slot* out) {
+    void vector_block(std::size_t k0, double range, PairBlockFor<Model, W>& b, Slot* out) {
         for (int l = 0; l < W; ++l) {
             const int i = pair_i_[k0 + l], j = pair_j_[k0 + l];
             const Vec3 d = p_.x[j] - p_.x[i], dv = p_.v[i] - p_.v[j];
@@ -488,21 +498,15 @@ private:
             b.rj[l] = p_.radius[j];
             put_histories(hist_[k0 + l], b, l);
         }
-        pair_kernel<Model, W>(pp_[0], Model::range(pp_[0]), dt_, no_added_, b);
+        pair_kernel<Model, W>(pp_[0], range, dt_, no_added_, b);
         for (int l = 0; l < W; ++l) {
             const std::size_t k = k0 + l;
             Slot& s = out[l];
             if (!(b.reach >> l & 1u)) {
-                if (reach_[k]) {
-                    for_pair_stores([&](auto& store) { store[k] = {}; });
-                    reach_[k] = 0;
-                }
-                s.active = 0;
-                s.impact_speed = 0;
+                leave_reach(k, s);
                 continue;
             }
-            const bool onset = !reach_[k];
-            reach_[k] = 1;
+            const bool onset = enter_reach(k);
             take_histories(hist_[k], b, l);
             s.impact_speed = onset ? b.s_dot[l] : 0.0;
             s.active = b.active >> l & 1u;
@@ -519,11 +523,12 @@ private:
     template <int W, class Gather>
     void vector_pairs(Gather& gather) {
         const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair_i_.size()), full = m - m % W;
+        const double range = Model::range(pp_[0]);
         if (threads() == 1) {
             PairBlockFor<Model, W> b;
             Slot s[W];
             for (std::ptrdiff_t k0 = 0; k0 < full; k0 += W) {
-                vector_block<W>(static_cast<std::size_t>(k0), b, s);
+                vector_block<W>(static_cast<std::size_t>(k0), range, b, s);
                 for (int l = 0; l < W; ++l) gather(k0 + l, s[l]);
             }
             for (std::ptrdiff_t k = full; k < m; ++k) {
@@ -537,7 +542,7 @@ private:
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t k0 = 0; k0 < full; k0 += W) {
             PairBlockFor<Model, W> b;
-            vector_block<W>(static_cast<std::size_t>(k0), b, &slot_[k0]);
+            vector_block<W>(static_cast<std::size_t>(k0), range, b, &slot_[k0]);
         }
         for (std::ptrdiff_t k = full; k < m; ++k) pair_contact<false>(static_cast<std::size_t>(k), slot_[k]);
         for (std::ptrdiff_t k = 0; k < m; ++k) gather(k, slot_[k]);

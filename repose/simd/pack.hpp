@@ -143,6 +143,8 @@ struct V3P {
 
 namespace soildem {
 template <int W>
+inline constexpr int field_rows<simd::V3P<W>> = 3;
+template <int W>
 struct Lanes<simd::Pack<W>> {
     using vec = simd::V3P<W>;
     using mask = simd::Mask<W>;

@@ -36,14 +36,15 @@ constexpr int history_lane_doubles() {
 template <class Model, int W>
 using PairBlockFor = PairBlock<W, history_lane_doubles<Model>()>;
 
-/// f(field, its first row in the block) for every history field of one pair, in a fixed order.
+/// f(field, its first row in the block) for every history field of one pair (or of a pack's lanes), in a fixed order:
+/// the one walk the engine's staging and the kernel's loads and stores share.
 template <class Histories, class F>
 inline void for_each_history_field(Histories& h, F&& f) {
     int row = 0;
     std::apply([&](auto&... law) {
         (for_each_field(law, [&](auto& x) {
              f(x, row);
-             row += std::is_same_v<std::remove_cvref_t<decltype(x)>, Eigen::Vector3d> ? 3 : 1;
+             row += field_rows<std::remove_cvref_t<decltype(x)>>;
          }), ...);
     }, h.laws());
 }

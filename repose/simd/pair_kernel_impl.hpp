@@ -12,40 +12,28 @@ namespace soildem {
 template <class Histories, int W, int N>
 inline void load_histories(Histories& h, const PairBlock<W, N>& b) {
     using P = simd::Pack<W>;
-    int row = 0;
-    std::apply([&](auto&... law) {
-        (for_each_field(law, [&](auto& x) {
-             using X = std::remove_cvref_t<decltype(x)>;
-             if constexpr (std::is_same_v<X, simd::V3P<W>>) {
-                 x = {P::load(b.history[row]), P::load(b.history[row + 1]), P::load(b.history[row + 2])};
-                 row += 3;
-             } else if constexpr (std::is_same_v<X, simd::Mask<W>>) {
-                 x = P::load(b.history[row++]) != P(0.0);
-             } else {
-                 x = P::load(b.history[row++]);
-             }
-         }), ...);
-    }, h.laws());
+    for_each_history_field(h, [&](auto& x, int row) {
+        using X = std::remove_cvref_t<decltype(x)>;
+        if constexpr (std::is_same_v<X, simd::V3P<W>>) x = {P::load(b.history[row]), P::load(b.history[row + 1]), P::load(b.history[row + 2])};
+        else if constexpr (std::is_same_v<X, simd::Mask<W>>) x = P::load(b.history[row]) != P(0.0);
+        else x = P::load(b.history[row]);
+    });
 }
 template <class Histories, int W, int N>
 inline void store_histories(Histories& h, PairBlock<W, N>& b) {
     using P = simd::Pack<W>;
-    int row = 0;
-    std::apply([&](auto&... law) {
-        (for_each_field(law, [&](auto& x) {
-             using X = std::remove_cvref_t<decltype(x)>;
-             if constexpr (std::is_same_v<X, simd::V3P<W>>) {
-                 x.x.store(b.history[row]);
-                 x.y.store(b.history[row + 1]);
-                 x.z.store(b.history[row + 2]);
-                 row += 3;
-             } else if constexpr (std::is_same_v<X, simd::Mask<W>>) {
-                 select(x, P(1.0), P(0.0)).store(b.history[row++]);
-             } else {
-                 x.store(b.history[row++]);
-             }
-         }), ...);
-    }, h.laws());
+    for_each_history_field(h, [&](auto& x, int row) {
+        using X = std::remove_cvref_t<decltype(x)>;
+        if constexpr (std::is_same_v<X, simd::V3P<W>>) {
+            x.x.store(b.history[row]);
+            x.y.store(b.history[row + 1]);
+            x.z.store(b.history[row + 2]);
+        } else if constexpr (std::is_same_v<X, simd::Mask<W>>) {
+            select(x, P(1.0), P(0.0)).store(b.history[row]);
+        } else {
+            x.store(b.history[row]);
+        }
+    });
 }
 
 template <class Model, int W>
@@ -68,15 +56,13 @@ template <class Model, int W>
     b.active = 0;
     if (none(in)) return;
     const KinematicsT<P> kin = pair_kinematics<P>(d, dist2, ri, rj, load3(b.dv), load3(b.wi), load3(b.wj), dt);
+    kin.s_dot.store(b.s_dot);
     typename Model::template LawHistoriesT<P> h;
     load_histories(h, b);
     const ContactForceT<P> c = Model::template force<false>(p, h, added, kin);
     store_histories(h, b);
     b.active = (in & c.active).bits();
-    if (b.active == 0) {
-        kin.s_dot.store(b.s_dot);
-        return;
-    }
+    if (b.active == 0) return;
     V force, torque_i, torque_j;
     P overlap_ratio;
     pair_load<P>(kin, c, ri, rj, force, torque_i, torque_j, overlap_ratio);
@@ -84,7 +70,13 @@ template <class Model, int W>
     store3(torque_i, b.torque_i);
     store3(torque_j, b.torque_j);
     overlap_ratio.store(b.overlap_ratio);
-    kin.s_dot.store(b.s_dot);
 }
 
 }  // namespace soildem
+
+/// The explicit kernels of every model in vector_models.hpp at W lanes (each instruction-set file names its W).
+#define SOILDEM_PAIR_KERNEL_AT(W, N, T, C, R)                                                                      \
+    template void soildem::pair_kernel<soildem::Combination<soildem::N, soildem::T, soildem::C, soildem::R>, W>(   \
+        const soildem::Combination<soildem::N, soildem::T, soildem::C, soildem::R>::Params&, double, double,      \
+        soildem::AddedCohesion::History&,                                                                          \
+        soildem::PairBlockFor<soildem::Combination<soildem::N, soildem::T, soildem::C, soildem::R>, W>&);
